@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(porca VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the benchmark is the product, and a Debug build is 20x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PORCA_WERROR "Treat warnings in our code as errors" ON)
+option(PORCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PORCA_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+
+# Flags for our own targets only (third-party headers come in as SYSTEM includes).
+# No -ffast-math, no -march=native: results must be the same on every machine of the kind,
+# and floating-point contraction is off so that the same expression rounds the same way
+# wherever it is inlined.
+add_library(porca_flags INTERFACE)
+target_compile_options(porca_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off
+  $<$<BOOL:${PORCA_WERROR}>:-Werror>)
+if(PORCA_SANITIZE)
+  target_compile_options(porca_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(porca_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(PORCA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

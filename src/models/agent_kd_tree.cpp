@@ -1,0 +1,112 @@
+#include "models/agent_kd_tree.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace porca::models {
+
+void AgentKdTree::build(std::span<const Vec2> positions) {
+  const std::size_t n = positions.size();
+  if (n < items_.size()) items_.clear();
+  for (std::size_t i = items_.size(); i < n; ++i) {
+    items_.push_back(Item{Vec2::Zero(), static_cast<int>(i)});
+  }
+  for (Item& item : items_) item.position = positions[static_cast<std::size_t>(item.index)];
+  if (n == 0) {
+    nodes_.clear();
+    return;
+  }
+  nodes_.resize(2 * n - 1);
+  build_node(0, n, 0);
+}
+
+void AgentKdTree::build_node(std::size_t begin, std::size_t end, std::size_t node) {
+  Node& nd = nodes_[node];
+  nd.begin = begin;
+  nd.end = end;
+  nd.min_x = nd.max_x = items_[begin].position.x();
+  nd.min_y = nd.max_y = items_[begin].position.y();
+  for (std::size_t i = begin + 1; i < end; ++i) {
+    nd.max_x = std::max(nd.max_x, items_[i].position.x());
+    nd.min_x = std::min(nd.min_x, items_[i].position.x());
+    nd.max_y = std::max(nd.max_y, items_[i].position.y());
+    nd.min_y = std::min(nd.min_y, items_[i].position.y());
+  }
+  if (end - begin <= static_cast<std::size_t>(kMaxLeafSize)) return;
+
+  const bool vertical = nd.max_x - nd.min_x > nd.max_y - nd.min_y;
+  const double split = vertical ? 0.5 * (nd.max_x + nd.min_x) : 0.5 * (nd.max_y + nd.min_y);
+  const auto coord = [vertical](const Item& it) {
+    return vertical ? it.position.x() : it.position.y();
+  };
+  std::size_t left = begin;
+  std::size_t right = end;
+  while (left < right) {
+    while (left < right && coord(items_[left]) < split) ++left;
+    while (right > left && coord(items_[right - 1]) >= split) --right;
+    if (left < right) {
+      std::swap(items_[left], items_[right - 1]);
+      ++left;
+      --right;
+    }
+  }
+  if (left == begin) {  // All on one side (coincident agents): split off one to make progress.
+    ++left;
+    ++right;
+  }
+  const std::size_t left_child = node + 1;
+  const std::size_t right_child = node + 2 * (left - begin);
+  nd.left = left_child;
+  nd.right = right_child;
+  build_node(begin, left, left_child);
+  build_node(left, end, right_child);
+}
+
+void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max_neighbors,
+                        NeighborList& out) const {
+  out.entries.clear();
+  if (max_neighbors <= 0 || items_.empty()) return;
+  query_node(position, self, range_sq, static_cast<std::size_t>(max_neighbors), 0, out);
+}
+
+void AgentKdTree::query_node(const Vec2& position, int self, double& range_sq,
+                             std::size_t max_neighbors, std::size_t node,
+                             NeighborList& out) const {
+  const Node& nd = nodes_[node];
+  if (nd.end - nd.begin <= static_cast<std::size_t>(kMaxLeafSize)) {
+    auto& entries = out.entries;
+    for (std::size_t i = nd.begin; i < nd.end; ++i) {
+      const Item& item = items_[i];
+      if (item.index == self) continue;
+      const double dist_sq = abs_sq(position - item.position);
+      if (!(dist_sq < range_sq)) continue;
+      // Insertion into the sorted list; once it is full, the range shrinks to its last entry.
+      if (entries.size() < max_neighbors) entries.push_back({dist_sq, item.index});
+      std::size_t k = entries.size() - 1;
+      while (k != 0 && dist_sq < entries[k - 1].dist_sq) {
+        entries[k] = entries[k - 1];
+        --k;
+      }
+      entries[k] = {dist_sq, item.index};
+      if (entries.size() == max_neighbors) range_sq = entries.back().dist_sq;
+    }
+    return;
+  }
+  const auto box_dist_sq = [&position](const Node& b) {
+    return sqr(std::max(0.0, b.min_x - position.x())) + sqr(std::max(0.0, position.x() - b.max_x)) +
+           sqr(std::max(0.0, b.min_y - position.y())) + sqr(std::max(0.0, position.y() - b.max_y));
+  };
+  const double dist_left = box_dist_sq(nodes_[nd.left]);
+  const double dist_right = box_dist_sq(nodes_[nd.right]);
+  if (dist_left < dist_right) {
+    if (dist_left < range_sq) {
+      query_node(position, self, range_sq, max_neighbors, nd.left, out);
+      if (dist_right < range_sq) query_node(position, self, range_sq, max_neighbors, nd.right, out);
+    }
+  } else if (dist_right < range_sq) {
+    query_node(position, self, range_sq, max_neighbors, nd.right, out);
+    if (dist_left < range_sq) query_node(position, self, range_sq, max_neighbors, nd.left, out);
+  }
+}
+
+}  // namespace porca::models

@@ -1,0 +1,67 @@
+// The k-nearest-neighbour index over agent positions that every ORCA step rebuilds.
+//
+// A k-d tree with leaves of at most ten agents, each inner node splitting its bounding box at
+// the midpoint of the longer side, built in place over a permutation of the agents that persists
+// from step to step. This is the reference ORCA library's tree, kept exactly: among neighbours at
+// equal distance (common in lattice-like crowds), which ones are kept and in which order the LP
+// sees them depends on the traversal order, and that order decides degenerate steps.
+//
+// Cost: build O(n log n), query O(log n + k) for bounded density; the per-agent cost does not
+// grow with the crowd.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "models/geometry.h"
+
+namespace porca::models {
+
+/// The nearest neighbours of one agent, nearest first (ties in tree order).
+struct NeighborList {
+  struct Entry {
+    double dist_sq;
+    int index;
+  };
+  std::vector<Entry> entries;
+};
+
+class AgentKdTree {
+ public:
+  /// Leaf size of the reference library: small leaves make queries cheap and builds deep.
+  static constexpr int kMaxLeafSize = 10;
+
+  /// Rebuilds the tree over `positions` (indexed like the agents). The permutation is kept
+  /// between calls with the same number of agents; agents added at the end are appended to it,
+  /// and any other change of count starts afresh from index order.
+  void build(std::span<const Vec2> positions);
+
+  /// The at most `max_neighbors` agents other than `self` strictly closer than sqrt(range_sq)
+  /// to `position`, nearest first.
+  void query(const Vec2& position, int self, double range_sq, int max_neighbors,
+             NeighborList& out) const;
+
+  std::size_t size() const { return items_.size(); }
+
+ private:
+  struct Item {
+    Vec2 position;
+    int index;
+  };
+  struct Node {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    std::size_t left = 0;
+    std::size_t right = 0;
+    double min_x = 0, max_x = 0, min_y = 0, max_y = 0;
+  };
+
+  void build_node(std::size_t begin, std::size_t end, std::size_t node);
+  void query_node(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
+                  std::size_t node, NeighborList& out) const;
+
+  std::vector<Item> items_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace porca::models

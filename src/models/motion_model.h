@@ -1,0 +1,76 @@
+// The motion-model interface: one step of a crowd, computed from one snapshot.
+//
+// Models are immutable after construction and keep no state between calls: per-agent memory
+// (PORCA's patience) lives in the Agent, and scratch memory (the neighbour index, line buffers)
+// in a ModelWorkspace owned by the caller. One model object may therefore serve any number of
+// threads, each with its own workspace; this is what makes trials safe to run in parallel.
+//
+// The models are deterministic. Noise (the POMDP's transition noise, the world's) is added by
+// the caller with its own random stream.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "models/agent.h"
+#include "models/agent_kd_tree.h"
+#include "models/half_plane.h"
+#include "models/linear_program.h"
+#include "models/obstacle_set.h"
+
+namespace porca::models {
+
+/// Everything a model may look at: the agents (with their preferred velocities already set),
+/// the static obstacles and the non-reactive vehicles.
+struct CrowdView {
+  std::span<const Agent> agents;
+  const ObstacleSet* obstacles = nullptr;  ///< May be null: no obstacles.
+  std::span<const VehicleAgent> vehicles = {};
+};
+
+/// The outcome of phase one for one agent.
+struct AgentUpdate {
+  Vec2 velocity = Vec2::Zero();  ///< m/s: the new velocity.
+  double patience = 1.0;         ///< The agent's patience after this step.
+  bool feasible = true;          ///< False when the constraints had no common point (LP3 used).
+};
+
+/// Scratch memory for one thread.
+struct ThreadScratch {
+  std::vector<Line> lines;
+  NeighborList neighbors;
+  std::vector<std::pair<double, int>> obstacle_neighbors;
+  LpScratch lp;
+};
+
+/// Mutable memory a model uses during a step. Owned by the caller (a trial, a POMDP search);
+/// keeps the neighbour tree's permutation from step to step.
+struct ModelWorkspace {
+  /// Threads used inside one step (>= 1). Only worth it for crowds of hundreds; leave at 1 when
+  /// the caller already runs in parallel (trials, particles).
+  int threads = 1;
+  AgentKdTree tree;
+  std::vector<Vec2> positions;
+  std::vector<ThreadScratch> per_thread;
+  std::vector<AgentUpdate> updates;
+};
+
+class MotionModel {
+ public:
+  virtual ~MotionModel() = default;
+  /// The model's name as the CLI spells it ("orca", "porca", "const-vel", "pref-vel").
+  virtual std::string_view name() const = 0;
+  /// Phase one: every agent's new velocity (and patience) from the same snapshot, written to
+  /// `out` (out.size() == crowd.agents.size()). Agent order does not matter.
+  virtual void compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
+                       ModelWorkspace& ws) const = 0;
+};
+
+/// One whole step: phase one into ws.updates, then for every agent v = v_new, p += v * dt and the
+/// new patience. The two phases make the result independent of the agents' order.
+void step_crowd(const MotionModel& model, std::span<Agent> agents, const ObstacleSet* obstacles,
+                std::span<const VehicleAgent> vehicles, double dt, ModelWorkspace& ws);
+
+}  // namespace porca::models

@@ -1,0 +1,92 @@
+#include "models/orca.h"
+
+#include <omp.h>
+
+#include "models/velocity_obstacle.h"
+#include "models/vehicle_footprint.h"
+
+namespace porca::models {
+
+std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, double dt,
+                                    const AgentKdTree& tree, ThreadScratch& scratch) const {
+  const Agent& a = crowd.agents[i];
+  std::vector<Line>& lines = scratch.lines;
+  lines.clear();
+
+  if (crowd.obstacles != nullptr && !crowd.obstacles->empty()) {
+    scratch.obstacle_neighbors.clear();
+    const double range = params_.time_horizon_obst * a.max_speed + a.radius;
+    crowd.obstacles->query(a.position, sqr(range), scratch.obstacle_neighbors);
+    append_obstacle_lines(*crowd.obstacles, scratch.obstacle_neighbors, a.position, a.velocity,
+                          a.radius, params_.time_horizon_obst, lines);
+  }
+  const std::size_t num_hard = lines.size();
+
+  const double range_sq = sqr(params_.neighbor_dist);
+  std::array<FootprintDisc, kMaxFootprintDiscs> discs;
+  for (const VehicleAgent& vehicle : crowd.vehicles) {
+    const int n = vehicle_discs(vehicle, discs);
+    const double gap = distance_to_footprint(vehicle, a.position) - a.radius;
+    const double responsibility = vehicle_responsibility(gap);
+    for (int k = 0; k < n; ++k) {
+      const FootprintDisc& disc = discs[static_cast<std::size_t>(k)];
+      if (!(abs_sq(disc.center - a.position) < range_sq)) continue;
+      const AgentConstraint c =
+          agent_constraint(a.position, a.velocity, a.radius, disc.center, vehicle.velocity,
+                           disc.radius, params_.time_horizon, dt, responsibility);
+      if (c.region != VoRegion::kUndefined) lines.push_back(c.line);
+    }
+  }
+
+  tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors, scratch.neighbors);
+  for (const NeighborList::Entry& e : scratch.neighbors.entries) {
+    const Agent& b = crowd.agents[static_cast<std::size_t>(e.index)];
+    const AgentConstraint c = agent_constraint(a.position, a.velocity, a.radius, b.position,
+                                               b.velocity, b.radius, params_.time_horizon, dt, 0.5);
+    if (c.region != VoRegion::kUndefined) lines.push_back(c.line);
+  }
+  return num_hard;
+}
+
+AgentUpdate Orca::choose_velocity(const Agent& agent, std::span<const Line> lines,
+                                  std::size_t num_hard, double /*dt*/,
+                                  ThreadScratch& scratch) const {
+  AgentUpdate u;
+  u.feasible = solve_orca_velocity(lines, num_hard, agent.max_speed, agent.pref_velocity,
+                                   u.velocity, scratch.lp);
+  u.patience = agent.patience;
+  return u;
+}
+
+void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
+                   ModelWorkspace& ws) const {
+  const std::size_t n = crowd.agents.size();
+  ws.positions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ws.positions[i] = crowd.agents[i].position;
+  ws.tree.build(ws.positions);
+
+  const int threads = std::max(1, ws.threads);
+  if (ws.per_thread.size() < static_cast<std::size_t>(threads)) {
+    ws.per_thread.resize(static_cast<std::size_t>(threads));
+  }
+  const AgentKdTree& tree = ws.tree;
+  if (threads == 1) {
+    ThreadScratch& scratch = ws.per_thread[0];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t num_hard = build_constraints(crowd, i, dt, tree, scratch);
+      out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
+    }
+    return;
+  }
+  // Each agent's result depends only on the snapshot, so any split over threads gives the same
+  // numbers.
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
+    const auto k = static_cast<std::size_t>(i);
+    const std::size_t num_hard = build_constraints(crowd, k, dt, tree, scratch);
+    out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
+  }
+}
+
+}  // namespace porca::models

@@ -1,0 +1,42 @@
+// ORCA: optimal reciprocal collision avoidance (van den Berg, Guy, Lin, Manocha, ISRR 2011; the
+// paper's §IV-A, eqs. (3)-(6)). Each agent takes half of the avoidance of every neighbour and
+// the whole of every obstacle, and picks the permitted velocity closest to its preferred one.
+//
+// Agrees with the reference library (RVO2 2.0.3, double build) step for step: same neighbour
+// set and order, same half-planes, same LP and fallback. The vehicle, which the reference
+// library does not know, is a non-reactive neighbour (see vehicle_footprint.h) added after the
+// obstacles and before the other agents; ORCA assumes it takes half of the avoidance, which is
+// the mistake PORCA's changing responsibility corrects.
+#pragma once
+
+#include "models/motion_model.h"
+#include "models/orca_params.h"
+
+namespace porca::models {
+
+class Orca : public MotionModel {
+ public:
+  explicit Orca(const OrcaParams& params = {}) : params_(params) {}
+  std::string_view name() const override { return "orca"; }
+  void compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
+               ModelWorkspace& ws) const override;
+  const OrcaParams& params() const { return params_; }
+
+  /// Builds agent i's half-planes into scratch.lines (obstacle lines first); returns how many are
+  /// obstacle lines (kept hard by the fallback). Requires ws.tree built over the crowd.
+  std::size_t build_constraints(const CrowdView& crowd, std::size_t i, double dt,
+                                const AgentKdTree& tree, ThreadScratch& scratch) const;
+
+ protected:
+  /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).
+  virtual double vehicle_responsibility(double /*gap*/) const { return 0.5; }
+  /// Picks the new velocity from the half-planes (eq. (6)); PORCA replaces this by eq. (7).
+  virtual AgentUpdate choose_velocity(const Agent& agent, std::span<const Line> lines,
+                                      std::size_t num_hard, double dt,
+                                      ThreadScratch& scratch) const;
+
+ private:
+  OrcaParams params_;
+};
+
+}  // namespace porca::models

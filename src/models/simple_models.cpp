@@ -1,0 +1,22 @@
+#include "models/simple_models.h"
+
+namespace porca::models {
+
+void ConstVel::compute(const CrowdView& crowd, double /*dt*/, std::span<AgentUpdate> out,
+                       ModelWorkspace& /*ws*/) const {
+  for (std::size_t i = 0; i < crowd.agents.size(); ++i) {
+    out[i] = {crowd.agents[i].velocity, crowd.agents[i].patience, true};
+  }
+}
+
+void PrefVel::compute(const CrowdView& crowd, double /*dt*/, std::span<AgentUpdate> out,
+                      ModelWorkspace& /*ws*/) const {
+  for (std::size_t i = 0; i < crowd.agents.size(); ++i) {
+    const Agent& a = crowd.agents[i];
+    Vec2 v = a.pref_velocity;
+    if (abs_sq(v) > sqr(a.max_speed)) v = normalized(v) * a.max_speed;
+    out[i] = {v, a.patience, true};
+  }
+}
+
+}  // namespace porca::models

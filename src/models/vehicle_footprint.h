@@ -1,0 +1,51 @@
+// How pedestrians see the vehicle's rectangular footprint (paper §IV-C2; ALGORITHMS.md §2.3).
+//
+// The paper's code covers the scooter with one disc (radius about 0.88 m for 1.54 x 0.87 m), which
+// makes pedestrians keep 0.4 m too much clearance at the sides. We cover it with a row of
+// ceil(length / width) equal discs along the heading, each covering its share of the rectangle:
+// two discs of radius 0.58 m for the scooter. Each disc is a neighbour with the vehicle's
+// velocity; the gap for the responsibility is measured to the rectangle itself.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "models/agent.h"
+
+namespace porca::models {
+
+struct FootprintDisc {
+  Vec2 center;
+  double radius;
+};
+
+/// At most this many discs per vehicle (a 4.5 x 1.8 m car needs 3).
+inline constexpr int kMaxFootprintDiscs = 8;
+
+/// Fills `discs` with the covering discs of the vehicle; returns how many.
+inline int vehicle_discs(const VehicleAgent& v, std::array<FootprintDisc, kMaxFootprintDiscs>& discs) {
+  const int n = std::clamp(static_cast<int>(std::ceil(v.length / v.width - 1e-9)), 1,
+                           kMaxFootprintDiscs);
+  const double piece = v.length / n;
+  const double radius = std::sqrt(sqr(0.5 * piece) + sqr(0.5 * v.width));
+  const Vec2 axis(std::cos(v.heading), std::sin(v.heading));
+  for (int k = 0; k < n; ++k) {
+    const double offset = -0.5 * v.length + (k + 0.5) * piece;
+    discs[static_cast<std::size_t>(k)] = {v.position + offset * axis, radius};
+  }
+  return n;
+}
+
+/// Distance (m) from a point to the vehicle's rectangle; 0 inside.
+inline double distance_to_footprint(const VehicleAgent& v, const Vec2& point) {
+  const Vec2 axis(std::cos(v.heading), std::sin(v.heading));
+  const Vec2 d = point - v.position;
+  const double along = std::fabs(dot(d, axis)) - 0.5 * v.length;
+  const double across = std::fabs(det(axis, d)) - 0.5 * v.width;
+  const double ox = std::max(along, 0.0);
+  const double oy = std::max(across, 0.0);
+  return std::sqrt(ox * ox + oy * oy);
+}
+
+}  // namespace porca::models

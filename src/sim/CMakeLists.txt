@@ -1,0 +1,8 @@
+# The simulated world, scenarios, the vehicle, metrics and one trial; also our file formats.
+add_library(porca_sim STATIC
+  crowd_file.cpp
+  crowd_sim.cpp
+  text_format.cpp)
+target_include_directories(porca_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(porca_sim PUBLIC porca_models nlohmann_json::nlohmann_json box2d::box2d
+  PRIVATE porca_flags)

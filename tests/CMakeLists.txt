@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+# One test binary per layer, mirroring src/.
+add_executable(models_tests
+  models/agent_kd_tree_test.cpp
+  models/linear_program_test.cpp
+  models/orca_test.cpp
+  models/patience_test.cpp
+  models/porca_test.cpp
+  models/velocity_obstacle_test.cpp)
+target_link_libraries(models_tests PRIVATE porca_models GTest::gtest_main porca_flags)
+target_compile_definitions(models_tests PRIVATE
+  PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(cli_tests cli/crowd_cli_test.cpp cli/cli_test_util.cpp)
+target_link_libraries(cli_tests PRIVATE porca_sim GTest::gtest_main porca_flags)
+target_compile_definitions(cli_tests PRIVATE
+  PORCA_BIN="$<TARGET_FILE:porca>"
+  PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(cli_tests porca)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,36 @@
+// Runs the porca binary as a user would, for tests of the command line and the files it writes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace porca::testing {
+
+struct CommandResult {
+  int status = -1;  ///< The exit status.
+  std::string out;  ///< What it printed on stdout.
+  std::string err;  ///< What it printed on stderr.
+};
+
+/// Runs `porca <args>` (args are passed to the shell as they are).
+CommandResult run_porca(const std::string& args);
+
+/// A fresh empty directory under the system's temporary directory, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  /// Writes `content` to the file `name` in this directory and returns its path.
+  std::string write(const std::string& name, const std::string& content) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string read_text(const std::string& path);
+
+}  // namespace porca::testing

@@ -1,0 +1,77 @@
+#include "models/agent_kd_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace porca::models {
+namespace {
+
+TEST(AgentKdTree, MatchesBruteForceKNearest) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(-30.0, 30.0);
+  std::vector<Vec2> positions(500);
+  for (Vec2& p : positions) p = Vec2(coord(rng), coord(rng));
+  AgentKdTree tree;
+  tree.build(positions);
+  NeighborList found;
+  for (int i = 0; i < 500; i += 7) {
+    for (const int k : {1, 5, 10, 40}) {
+      tree.query(positions[static_cast<std::size_t>(i)], i, sqr(6.0), k, found);
+      std::vector<std::pair<double, int>> all;
+      for (int j = 0; j < 500; ++j) {
+        const double d = abs_sq(positions[static_cast<std::size_t>(j)] - positions[static_cast<std::size_t>(i)]);
+        if (j != i && d < 36.0) all.emplace_back(d, j);
+      }
+      std::sort(all.begin(), all.end());
+      if (all.size() > static_cast<std::size_t>(k)) all.resize(static_cast<std::size_t>(k));
+      ASSERT_EQ(found.entries.size(), all.size());
+      for (std::size_t n = 0; n < all.size(); ++n) {
+        EXPECT_EQ(found.entries[n].index, all[n].second);
+        EXPECT_EQ(found.entries[n].dist_sq, all[n].first);
+      }
+    }
+  }
+}
+
+TEST(AgentKdTree, NeighbourDistanceIsStrict) {
+  const std::vector<Vec2> positions = {Vec2(0, 0), Vec2(3, 0), Vec2(2.5, 0)};
+  AgentKdTree tree;
+  tree.build(positions);
+  NeighborList found;
+  tree.query(positions[0], 0, 9.0, 10, found);
+  ASSERT_EQ(found.entries.size(), 1u);
+  EXPECT_EQ(found.entries[0].index, 2);
+}
+
+TEST(AgentKdTree, CoincidentCrowdBuildsAndQueries) {
+  // 50 agents on one point: the partition cannot split them; it must still terminate.
+  const std::vector<Vec2> positions(50, Vec2(1.0, 1.0));
+  AgentKdTree tree;
+  tree.build(positions);
+  NeighborList found;
+  tree.query(positions[3], 3, 1.0, 10, found);
+  EXPECT_EQ(found.entries.size(), 10u);
+  for (const auto& e : found.entries) EXPECT_NE(e.index, 3);
+}
+
+TEST(AgentKdTree, GrowingAndShrinkingCrowds) {
+  AgentKdTree tree;
+  std::vector<Vec2> positions = {Vec2(0, 0), Vec2(1, 0)};
+  tree.build(positions);
+  positions.push_back(Vec2(0.5, 0));
+  tree.build(positions);
+  NeighborList found;
+  tree.query(positions[0], 0, 100.0, 10, found);
+  EXPECT_EQ(found.entries.size(), 2u);
+  EXPECT_EQ(found.entries[0].index, 2);
+  positions.resize(1);
+  tree.build(positions);
+  tree.query(positions[0], 0, 100.0, 10, found);
+  EXPECT_TRUE(found.entries.empty());
+}
+
+}  // namespace
+}  // namespace porca::models
