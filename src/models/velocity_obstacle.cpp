@@ -118,7 +118,7 @@ void append_obstacle_lines(const ObstacleSet& obstacles,
       }
       continue;
     }
-    if (s >= 0.0 && s < 1.0 && dist_sq_line <= radius_sq) {
+    if (s >= 0.0 && s <= 1.0 && dist_sq_line <= radius_sq) {
       line.point = Vec2::Zero();
       line.direction = -obstacle1->unit_dir;
       lines.push_back(line);
