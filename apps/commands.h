@@ -6,6 +6,13 @@
 
 namespace porca::cli {
 
-void add_crowd_commands(CLI::App& app);  // crowd, crowd-bench
+/// Thrown by a command that has already printed its messages and wants this exit status.
+struct ExitCode {
+  int status;
+};
+
+void add_crowd_commands(CLI::App& app);   // crowd, crowd-bench
+void add_run_commands(CLI::App& app);     // run, validate, list
+void add_render_commands(CLI::App& app);  // render
 
 }  // namespace porca::cli

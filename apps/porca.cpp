@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   porca::cli::add_crowd_commands(app);
+  porca::cli::add_run_commands(app);
+  porca::cli::add_render_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -24,6 +26,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "porca: error: " << e.what() << "\n";
     return 2;
+  } catch (const porca::cli::ExitCode& e) {
+    return e.status;
   } catch (const porca::InputError& e) {
     std::cerr << "porca: error: " << e.what() << "\n";
     return 2;

@@ -1,2 +1,3 @@
 add_subdirectory(models)
 add_subdirectory(sim)
+add_subdirectory(planners)

@@ -13,10 +13,18 @@ target_compile_definitions(models_tests PRIVATE
   PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(cli_tests cli/crowd_cli_test.cpp cli/cli_test_util.cpp)
+add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp)
+target_link_libraries(sim_tests PRIVATE porca_planners GTest::gtest_main OpenMP::OpenMP_CXX porca_flags)
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+# Shipped scenarios are found from the source tree.
+set_property(TARGET sim_tests PROPERTY WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(cli_tests cli/crowd_cli_test.cpp cli/run_cli_test.cpp cli/cli_test_util.cpp)
 target_link_libraries(cli_tests PRIVATE porca_sim GTest::gtest_main porca_flags)
 target_compile_definitions(cli_tests PRIVATE
   PORCA_BIN="$<TARGET_FILE:porca>"
+  PORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(cli_tests porca)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,110 @@
+// porca run (one trial), porca validate (scenario files), porca list (what there is).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "models/model_registry.h"
+#include "planners/registry.h"
+#include "planners/trial_setup.h"
+#include "sim/crowd_file.h"
+#include "sim/input_error.h"
+#include "sim/rng.h"
+#include "sim/scenario.h"
+#include "sim/world.h"
+
+namespace porca::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string planner;
+  std::uint64_t seed = 1;
+  std::string trace;
+  double speed = 0.0;
+  std::vector<std::string> params;
+};
+
+planners::PlannerParams collect_params(const std::vector<std::string>& items) {
+  planners::PlannerParams p;
+  for (const auto& i : items) p.add(i);
+  planners::validate_params(p);
+  return p;
+}
+
+void run_one(const RunOptions& o) {
+  const auto scenario = sim::load_scenario(sim::resolve_scenario_path(o.scenario));
+  auto params = collect_params(o.params);
+  if (o.speed > 0) params.set("const-speed.speed", std::to_string(o.speed));
+  std::string trace;
+  const auto result =
+      planners::run_named_trial(scenario, o.planner, params, o.seed, o.trace.empty() ? nullptr : &trace);
+  if (!o.trace.empty()) write_file_atomically(o.trace, trace);
+  std::cout << result.to_json().dump() << "\n";
+}
+
+void validate(const std::vector<std::string>& files) {
+  int bad = 0;
+  for (const auto& f : files) {
+    try {
+      const auto s = sim::load_scenario(sim::resolve_scenario_path(f));
+      // The generators must be able to place their crowd (seed 0's draw).
+      Rng rng(derive_seed(0, "crowd"));
+      const auto crowd = sim::generate_crowd(s, rng);
+      std::cout << "ok " << f << " (" << crowd.size() << " pedestrians, " << s.goals.size()
+                << " goals, " << s.obstacles.size() << " obstacles)\n";
+    } catch (const InputError& e) {
+      std::cerr << "porca: error: " << e.what() << "\n";
+      ++bad;
+    }
+  }
+  if (bad) throw ExitCode(2);
+}
+
+void list() {
+  for (const auto& f : sim::shipped_scenarios()) {
+    std::string desc;
+    try {
+      desc = sim::load_scenario(f).description;
+    } catch (const InputError& e) {
+      desc = std::string("(invalid: ") + e.what() + ")";
+    }
+    std::cout << "scenario  " << std::filesystem::path(f).stem().string() << "  " << desc << "\n";
+  }
+  for (const auto& p : planners::planner_infos()) {
+    std::cout << "planner   " << p.name << "  " << p.summary << "\n";
+  }
+  for (const auto m : models::motion_model_names()) {
+    std::cout << "model     " << m << "  " << models::motion_model_summary(m) << "\n";
+  }
+}
+
+}  // namespace
+
+void add_run_commands(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run one trial and print its metrics as one JSON line");
+  run->add_option("--scenario", o->scenario, "Scenario name (scenarios/NAME.json) or file")->required();
+  run->add_option("--planner", o->planner, "Planner name (see `porca list`)")->required();
+  run->add_option("--seed", o->seed, "Trial seed (the crowd and all noise derive from it)");
+  run->add_option("--trace", o->trace, "Write every step of the trial to this JSON file");
+  run->add_option("--speed", o->speed, "const-speed's speed, m/s (same as --param const-speed.speed=V)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--param", o->params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
+  run->callback([o] { run_one(*o); });
+
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* val = app.add_subcommand("validate", "Check scenario files (exit 2 if any is bad)");
+  val->add_option("files", *files, "Scenario files or names")->required();
+  val->callback([files] { validate(*files); });
+
+  CLI::App* ls = app.add_subcommand("list", "Name the scenarios, planners and motion models");
+  ls->callback([] { list(); });
+}
+
+}  // namespace porca::cli

@@ -1,0 +1,7 @@
+# Path and speed planners: the baselines, hybrid A*, the intention POMDP and DESPOT.
+add_library(porca_planners STATIC
+  planner_params.cpp
+  registry.cpp
+  trial_setup.cpp)
+target_include_directories(porca_planners PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(porca_planners PUBLIC porca_sim PRIVATE porca_flags)

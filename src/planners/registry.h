@@ -1,0 +1,37 @@
+// The planners by name, as the CLI and the benchmark spell them, with their parameters.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planners/planner_params.h"
+#include "sim/planner_interface.h"
+#include "sim/scenario.h"
+
+namespace porca::planners {
+
+struct ParamInfo {
+  std::string name;
+  std::string description;  ///< Unit, range, default.
+};
+
+struct PlannerInfo {
+  std::string name;
+  std::string summary;
+  std::vector<ParamInfo> params;
+};
+
+/// Every planner, in the paper's table order.
+const std::vector<PlannerInfo>& planner_infos();
+std::vector<std::string> planner_names();
+
+/// Throws InputError for a parameter of an unknown planner or an unknown parameter name.
+void validate_params(const PlannerParams& params);
+
+/// A planner for one trial of `scenario`. Throws InputError for an unknown name (listing the
+/// known ones) or a bad parameter value.
+std::unique_ptr<sim::Planner> make_planner(const std::string& name, const sim::Scenario& scenario,
+                                           const PlannerParams& params);
+
+}  // namespace porca::planners

@@ -1,0 +1,193 @@
+#include "sim/json_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sim/input_error.h"
+#include "sim/text_format.h"
+
+namespace porca {
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    // Turn the byte offset into a line and column.
+    const std::string s = text.str();
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, s.size()) && i + 1 < e.byte; ++i) {
+      if (s[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                     ": not valid JSON");
+  }
+}
+
+JsonValue::JsonValue(const nlohmann::json& value, std::string file, std::string path)
+    : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
+
+std::string JsonValue::describe() const {
+  std::string s = value_->dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+void JsonValue::fail(const std::string& what_is_allowed) const {
+  throw InputError(file_ + ": " + (path_.empty() ? "/" : path_) + ": value " + describe() +
+                   " is not allowed; expected " + what_is_allowed);
+}
+
+namespace {
+std::string escape_pointer(const std::string& key) {
+  std::string out;
+  for (const char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+}  // namespace
+
+bool JsonValue::has(const std::string& key) const {
+  return value_->is_object() && value_->contains(key);
+}
+
+JsonValue JsonValue::at(const std::string& key) {
+  if (!value_->is_object()) fail("an object");
+  read_.insert(key);
+  const auto it = value_->find(key);
+  if (it == value_->end()) {
+    throw InputError(file_ + ": " + (path_.empty() ? "/" : path_) + ": missing required key '" +
+                     key + "'");
+  }
+  return JsonValue(*it, file_, path_ + "/" + escape_pointer(key));
+}
+
+std::optional<JsonValue> JsonValue::find(const std::string& key) {
+  if (!value_->is_object()) fail("an object");
+  read_.insert(key);
+  const auto it = value_->find(key);
+  if (it == value_->end()) return std::nullopt;
+  return JsonValue(*it, file_, path_ + "/" + escape_pointer(key));
+}
+
+void JsonValue::finish() const {
+  if (!value_->is_object()) fail("an object");
+  for (const auto& [key, v] : value_->items()) {
+    if (!read_.count(key)) {
+      std::string known;
+      for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+      throw InputError(file_ + ": " + path_ + "/" + escape_pointer(key) + ": unknown key '" + key +
+                       "' (known here: " + known + ")");
+    }
+  }
+}
+
+std::size_t JsonValue::size() const {
+  if (!value_->is_array()) fail("an array");
+  return value_->size();
+}
+
+JsonValue JsonValue::operator[](std::size_t i) const {
+  if (!value_->is_array()) fail("an array");
+  return JsonValue((*value_)[i], file_, path_ + "/" + std::to_string(i));
+}
+
+double JsonValue::number(double lo, double hi) const {
+  if (!value_->is_number()) fail("a number in [" + format_double(lo) + ", " + format_double(hi) + "]");
+  const double x = value_->get<double>();
+  if (!std::isfinite(x) || x < lo || x > hi) {
+    fail("a number in [" + format_double(lo) + ", " + format_double(hi) + "]");
+  }
+  return x;
+}
+
+double JsonValue::positive_number(double hi) const {
+  if (!value_->is_number()) fail("a number in (0, " + format_double(hi) + "]");
+  const double x = value_->get<double>();
+  if (!std::isfinite(x) || x <= 0.0 || x > hi) fail("a number in (0, " + format_double(hi) + "]");
+  return x;
+}
+
+long long JsonValue::integer(long long lo, long long hi) const {
+  const std::string allowed =
+      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (value_->is_number_integer()) {
+    const long long x = value_->get<long long>();
+    if (value_->is_number_unsigned() && value_->get<unsigned long long>() >
+                                            static_cast<unsigned long long>(hi)) {
+      fail(allowed);
+    }
+    if (x < lo || x > hi) fail(allowed);
+    return x;
+  }
+  if (value_->is_number_float()) {
+    const double x = value_->get<double>();
+    if (std::isfinite(x) && x == std::floor(x) && x >= static_cast<double>(lo) &&
+        x <= static_cast<double>(hi)) {
+      return static_cast<long long>(x);
+    }
+  }
+  fail(allowed);
+}
+
+bool JsonValue::boolean() const {
+  if (!value_->is_boolean()) fail("true or false");
+  return value_->get<bool>();
+}
+
+std::string JsonValue::string() const {
+  if (!value_->is_string()) fail("a string");
+  return value_->get<std::string>();
+}
+
+std::string JsonValue::one_of(const std::vector<std::string>& choices) const {
+  std::string allowed;
+  for (const auto& c : choices) allowed += (allowed.empty() ? "" : " | ") + ("\"" + c + "\"");
+  if (!value_->is_string()) fail("one of " + allowed);
+  const auto s = value_->get<std::string>();
+  for (const auto& c : choices) {
+    if (c == s) return s;
+  }
+  fail("one of " + allowed);
+}
+
+models::Vec2 JsonValue::point() const {
+  if (!value_->is_array() || value_->size() != 2 || !(*value_)[0].is_number() ||
+      !(*value_)[1].is_number()) {
+    fail("a point [x, y] of two numbers (m)");
+  }
+  const double x = (*value_)[0].get<double>();
+  const double y = (*value_)[1].get<double>();
+  if (!std::isfinite(x) || !std::isfinite(y)) fail("a point [x, y] of two finite numbers (m)");
+  return {x, y};
+}
+
+double JsonValue::number_or(const std::string& key, double fallback, double lo, double hi) {
+  auto v = find(key);
+  return v ? v->number(lo, hi) : fallback;
+}
+
+double JsonValue::positive_or(const std::string& key, double fallback, double hi) {
+  auto v = find(key);
+  return v ? v->positive_number(hi) : fallback;
+}
+
+long long JsonValue::integer_or(const std::string& key, long long fallback, long long lo,
+                                long long hi) {
+  auto v = find(key);
+  return v ? v->integer(lo, hi) : fallback;
+}
+
+}  // namespace porca

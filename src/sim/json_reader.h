@@ -1,0 +1,71 @@
+// Strict reading of our JSON files: every value is checked for type and range, every object for
+// unknown keys, and every error names the file, the JSON path (RFC 6901, e.g.
+// /crowd/generators/0/count), the value and what is allowed. Errors are porca::InputError.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/geometry.h"
+
+namespace porca {
+
+/// Parses a whole JSON file; a syntax error names the file, line and column.
+nlohmann::json read_json_file(const std::string& path);
+
+/// A view of one JSON value at a path. Objects remember which keys were read; finish() rejects
+/// the rest (typos are errors, not silently ignored).
+class JsonValue {
+ public:
+  JsonValue(const nlohmann::json& value, std::string file, std::string path);
+
+  const std::string& path() const { return path_; }
+  const nlohmann::json& raw() const { return *value_; }
+  [[noreturn]] void fail(const std::string& what_is_allowed) const;
+
+  bool is_object() const { return value_->is_object(); }
+  bool is_array() const { return value_->is_array(); }
+  bool is_string() const { return value_->is_string(); }
+
+  // Object access.
+  bool has(const std::string& key) const;
+  JsonValue at(const std::string& key);  ///< Required key.
+  std::optional<JsonValue> find(const std::string& key);
+  void finish() const;  ///< Throws on keys that were never read.
+
+  // Arrays.
+  std::size_t size() const;  ///< Requires an array.
+  JsonValue operator[](std::size_t i) const;
+
+  // Scalars.
+  double number(double lo = -std::numeric_limits<double>::infinity(),
+                double hi = std::numeric_limits<double>::infinity()) const;
+  /// A number strictly greater than lo.
+  double positive_number(double hi = std::numeric_limits<double>::infinity()) const;
+  long long integer(long long lo, long long hi) const;
+  bool boolean() const;
+  std::string string() const;
+  std::string one_of(const std::vector<std::string>& choices) const;
+  models::Vec2 point() const;  ///< [x, y], finite.
+
+  // Object fields with defaults.
+  double number_or(const std::string& key, double fallback, double lo, double hi);
+  double positive_or(const std::string& key, double fallback,
+                     double hi = std::numeric_limits<double>::infinity());
+  long long integer_or(const std::string& key, long long fallback, long long lo, long long hi);
+
+ private:
+  std::string describe() const;
+  const nlohmann::json* value_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+}  // namespace porca

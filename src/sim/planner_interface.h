@@ -1,0 +1,72 @@
+// What a planner sees and what it commands (ARCHITECTURE.md, "one tick of a trial").
+//
+// The world drives the Planner interface; planners (src/planners/) implement it. An Observation
+// holds what a vehicle's sensors give: its own pose, speed and path, and the pedestrians' ids,
+// positions and velocities, never their goals or patience.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/path.h"
+#include "sim/rng.h"
+#include "sim/scenario.h"
+
+namespace porca::sim {
+
+/// The paper's speed actions (§V-B2).
+enum class SpeedAction : int { kDecelerate = -1, kMaintain = 0, kAccelerate = 1 };
+
+struct ObservedPedestrian {
+  int id = 0;
+  Vec2 position = Vec2::Zero();  ///< m.
+  Vec2 velocity = Vec2::Zero();  ///< m/s.
+  double radius = 0.3;           ///< m: the tracker's size estimate.
+};
+
+struct Observation {
+  double time = 0.0;  ///< s since the trial began.
+  Pose vehicle;
+  double speed = 0.0;  ///< m/s.
+  const Path* path = nullptr;  ///< The path the vehicle follows (never null during a trial).
+  double path_arc = 0.0;       ///< m: the vehicle's arc length along it.
+  std::vector<ObservedPedestrian> pedestrians;
+};
+
+struct Command {
+  SpeedAction action = SpeedAction::kMaintain;
+  /// Set by planners that steer (Dynamic-Hybrid-A*): rad, clamped to the steering limit.
+  /// Otherwise the path follower steers.
+  std::optional<double> steering;
+  /// Set by const-speed: the speed is set to this value directly (counts as no action).
+  std::optional<double> target_speed;
+  /// A new path to follow from now on (a re-planned path); empty keeps the current one.
+  std::shared_ptr<const Path> path;
+};
+
+/// Per-decision statistics a planner may report (all optional).
+struct DecisionStats {
+  double ms = 0.0;           ///< Wall time of the decision (filled by the trial loop).
+  long long trials = 0;      ///< DESPOT trials.
+  long long nodes = 0;       ///< Tree nodes / search expansions.
+  int depth = 0;             ///< Deepest node reached.
+  double lower = 0.0;        ///< DESPOT root bounds.
+  double upper = 0.0;
+  bool timeout = false;      ///< The budget ran out before the search finished.
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string_view name() const = 0;
+  /// Called every planner period. `rng` is the planner's own stream.
+  virtual Command decide(const Observation& observation, Rng& rng) = 0;
+  /// Statistics of the last decision.
+  virtual DecisionStats last_stats() const { return {}; }
+};
+
+}  // namespace porca::sim

@@ -1,0 +1,145 @@
+// A scenario: the immutable model of a trial (ARCHITECTURE.md, "the one idea"), read once from a
+// JSON file and validated. Everything that changes during a trial lives in TrialState (world.h).
+// The file format, field by field with units, ranges and defaults, is docs/SCENARIOS.md.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/motion_model.h"
+#include "models/obstacle_set.h"
+#include "models/porca.h"
+
+namespace porca::sim {
+
+using models::Vec2;
+
+struct Box {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+  bool contains(const Vec2& p) const {
+    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
+  }
+};
+
+struct Pose {
+  Vec2 position = Vec2::Zero();  ///< m: centre of the footprint.
+  double heading = 0.0;          ///< rad, counter-clockwise from +x.
+};
+
+/// The intention "stop": preferred velocity zero (paper §V-B4).
+inline constexpr int kStopIntention = -1;
+
+struct VehicleSpec {
+  double length = 1.54;         ///< m, (0, 20]: the paper's scooter.
+  double width = 0.87;          ///< m, (0, 10].
+  double wheelbase = 1.0;       ///< m, (0, length]: bicycle model.
+  double max_steer = 0.6;       ///< rad, (0, 1.2]: steering limit of the bicycle model.
+  Pose start;                   ///< Required.
+  double start_speed = 0.0;     ///< m/s, [0, max_speed].
+  Vec2 goal = Vec2::Zero();     ///< m. Required.
+  double goal_tolerance = 0.5;  ///< m, (0, 10]: reached when the centre is this close to goal.
+  double max_speed = 1.0;       ///< m/s, (0, 10]: the paper's vehicle (§VI-C).
+  /// m/s^2, (0, 10]: speed change of one ACCELERATE/DECELERATE over one planner period.
+  double acceleration = 1.0;
+  /// m/s, [0, 1]: standard deviation of the Gaussian error on each speed change.
+  double control_noise = 0.02;
+  /// m, (0, 20]: pure-pursuit look-ahead at speed 0; grows by lookahead_gain * speed.
+  double lookahead = 1.5;
+  double lookahead_gain = 1.0;  ///< s, [0, 10].
+  /// m/s, (0, max_speed]: the speed of const-speed when none is given.
+  double default_speed = 0.6;
+};
+
+struct PathSpec {
+  bool plan = false;           ///< "plan": hybrid A* from start to goal, re-planned online.
+  std::vector<Vec2> waypoints; ///< Otherwise: a polyline from the start to the goal (m).
+};
+
+struct PedestrianSpec {
+  Vec2 position = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();
+  int intention = kStopIntention;  ///< A goal index, or kStopIntention.
+  double pref_speed = 1.2;         ///< m/s, [0, max_speed]: the paper's walking speed.
+  double radius = 0.3;             ///< m, (0, 2].
+  double max_speed = 1.5;          ///< m/s, (0, 5].
+};
+
+enum class AtGoal { kStop, kNewGoal };
+
+struct GeneratorSpec {
+  Box region;                     ///< Where pedestrians start (m).
+  int count = 0;                  ///< [1, 5000].
+  double stop_fraction = 0.0;     ///< [0, 1]: share with the stop intention.
+  std::vector<int> goals;         ///< Goal indices the others choose among (uniformly).
+  double pref_speed_min = 1.2;    ///< m/s: preferred speed drawn uniformly in [min, max].
+  double pref_speed_max = 1.2;
+  double radius = 0.3;            ///< m.
+  double max_speed = 1.5;         ///< m/s.
+  double min_gap = 0.2;           ///< m, >= 0: free space between pedestrians at the start.
+  bool start_moving = false;      ///< Start at the preferred velocity instead of standing.
+};
+
+struct CrowdSpec {
+  std::string model = "porca";    ///< Motion model of the simulated crowd.
+  models::PorcaParams params;     ///< Its parameters (ORCA uses params.orca only).
+  std::vector<PedestrianSpec> pedestrians;
+  std::vector<GeneratorSpec> generators;
+  AtGoal at_goal = AtGoal::kStop;
+  double goal_radius = 0.5;       ///< m: a pedestrian this close to its goal has reached it.
+  /// m/s, [0, 1]: standard deviation of the Gaussian added to each preferred velocity component
+  /// every physics step (people do not walk in straight lines).
+  double noise = 0.05;
+  /// m, >= 0: generated pedestrians keep this gap from the vehicle's start footprint.
+  double vehicle_clearance = 1.0;
+};
+
+struct SimulationSpec {
+  double planner_period = 1.0 / 3.0;  ///< s: decisions at 3 Hz (paper §III).
+  int substeps = 3;                   ///< Physics steps per planner period, >= 1.
+  double time_limit = 360.0;          ///< s: six minutes (paper §VI-B).
+  /// m/s: a new vehicle-pedestrian contact counts as a collision only while the vehicle moves
+  /// faster than this (a pedestrian walking into a stopped vehicle is not the vehicle's fault).
+  double collision_speed = 0.05;
+  double physics_dt() const { return planner_period / substeps; }
+};
+
+struct Scenario {
+  std::string name;  ///< File stem unless the file names it.
+  std::string file;
+  std::string description;
+  Box bounds;
+  std::vector<models::Polygon> obstacles;
+  std::vector<Vec2> goals;  ///< The intentions' goal points.
+  VehicleSpec vehicle;
+  PathSpec path;
+  CrowdSpec crowd;
+  SimulationSpec simulation;
+
+  // Derived once, shared by every trial (immutable).
+  std::shared_ptr<const models::ObstacleSet> obstacle_set;
+  std::shared_ptr<const models::MotionModel> crowd_model;
+};
+
+/// Reads and validates a scenario file; throws InputError naming file, JSON path, value and
+/// what is allowed.
+Scenario load_scenario(const std::string& path);
+/// The same from parsed JSON (`file` names it in messages; `name` is used when JSON has none).
+Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
+                        const std::string& name);
+
+/// Resolves a scenario argument: an existing path, or a name looked up as scenarios/NAME.json
+/// under the current directory and then the source tree's scenarios/. Throws InputError.
+std::string resolve_scenario_path(const std::string& name_or_path);
+/// The scenario files shipped in scenarios/ (sorted).
+std::vector<std::string> shipped_scenarios();
+
+/// Does the point lie inside (or on) any obstacle polygon?
+bool inside_any_obstacle(const std::vector<models::Polygon>& obstacles, const Vec2& p);
+/// Distance from a point to the nearest obstacle edge (infinity without obstacles).
+double distance_to_obstacles(const std::vector<models::Polygon>& obstacles, const Vec2& p);
+
+}  // namespace porca::sim

@@ -1,0 +1,326 @@
+#include "sim/trial.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "sim/input_error.h"
+#include "sim/text_format.h"
+#include "sim/vehicle.h"
+#include "sim/world.h"
+
+namespace porca::sim {
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  // Nearest-rank: the smallest value with at least q of the sample at or below it.
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
+
+/// Shortest text of a value stored in single precision (Box2D's positions): short traces.
+void append_float(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
+  out.append(buf, r.ptr);
+}
+void append_double(std::string& out, double x) { out += format_double(x); }
+
+const char* action_name(SpeedAction a) {
+  switch (a) {
+    case SpeedAction::kAccelerate: return "ACCELERATE";
+    case SpeedAction::kDecelerate: return "DECELERATE";
+    case SpeedAction::kMaintain: return "MAINTAIN";
+  }
+  return "MAINTAIN";
+}
+
+void append_path(std::string& out, const Path& path) {
+  out += '[';
+  for (std::size_t i = 0; i < path.points().size(); ++i) {
+    if (i) out += ',';
+    out += '[';
+    append_double(out, path.points()[i].x());
+    out += ',';
+    append_double(out, path.points()[i].y());
+    out += ']';
+  }
+  out += ']';
+}
+
+void begin_trace(std::string& out, const Scenario& s, const std::string& planner,
+                 std::uint64_t seed, const Path& path) {
+  nlohmann::json map;
+  map["bounds"] = {{s.bounds.min.x(), s.bounds.min.y()}, {s.bounds.max.x(), s.bounds.max.y()}};
+  map["obstacles"] = nlohmann::json::array();
+  for (const auto& poly : s.obstacles) {
+    nlohmann::json p = nlohmann::json::array();
+    for (const auto& v : poly) p.push_back({v.x(), v.y()});
+    map["obstacles"].push_back(p);
+  }
+  map["goals"] = nlohmann::json::array();
+  for (const auto& g : s.goals) map["goals"].push_back({g.x(), g.y()});
+  map["vehicle"] = {{"length", s.vehicle.length},
+                    {"width", s.vehicle.width},
+                    {"max_speed", s.vehicle.max_speed},
+                    {"goal", {s.vehicle.goal.x(), s.vehicle.goal.y()}},
+                    {"goal_tolerance", s.vehicle.goal_tolerance}};
+  out += "{\"format\":\"porca-trace/1\",\"scenario\":";
+  out += nlohmann::json(s.name).dump();
+  out += ",\"planner\":";
+  out += nlohmann::json(planner).dump();
+  out += ",\"seed\":" + std::to_string(seed);
+  out += ",\"dt\":";
+  append_double(out, s.simulation.physics_dt());
+  out += ",\"map\":" + map.dump();
+  out += ",\"path\":";
+  append_path(out, path);
+  out += ",\"pedestrian_fields\":[\"id\",\"x\",\"y\",\"vx\",\"vy\",\"hidden_intention\","
+         "\"hidden_patience\"],\"steps\":[\n";
+}
+
+void append_step(std::string& out, bool first, const World& w, SpeedAction action,
+                 const std::vector<int>& hits, const Path* new_path) {
+  if (!first) out += ",\n";
+  out += "{\"t\":";
+  append_double(out, w.time());
+  const auto& v = w.vehicle();
+  out += ",\"vehicle\":{\"x\":";
+  append_double(out, v.pose.position.x());
+  out += ",\"y\":";
+  append_double(out, v.pose.position.y());
+  out += ",\"heading\":";
+  append_double(out, v.pose.heading);
+  out += ",\"speed\":";
+  append_double(out, v.speed);
+  out += ",\"steering\":";
+  append_double(out, v.steering);
+  out += ",\"action\":\"";
+  out += action_name(action);
+  out += "\"},\"pedestrians\":[";
+  bool first_ped = true;
+  for (const auto& p : w.pedestrians()) {
+    if (!first_ped) out += ',';
+    first_ped = false;
+    out += '[' + std::to_string(p.id) + ',';
+    append_float(out, p.agent.position.x());
+    out += ',';
+    append_float(out, p.agent.position.y());
+    out += ',';
+    append_float(out, p.agent.velocity.x());
+    out += ',';
+    append_float(out, p.agent.velocity.y());
+    out += ',';
+    if (p.intention == kStopIntention) {
+      out += "\"stop\"";
+    } else {
+      out += std::to_string(p.intention);
+    }
+    out += ',';
+    append_double(out, p.agent.patience);
+    out += ']';
+  }
+  out += "],\"collisions\":[";
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(hits[i]);
+  }
+  out += ']';
+  if (new_path) {
+    out += ",\"path\":";
+    append_path(out, *new_path);
+  }
+  out += '}';
+}
+
+}  // namespace
+
+std::shared_ptr<const Path> waypoint_path(const Scenario& scenario) {
+  if (scenario.path.plan) {
+    throw InputError(scenario.file + ": /path: \"plan\" needs the path planner");
+  }
+  return std::make_shared<const Path>(scenario.path.waypoints);
+}
+
+TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_ptr<const Path> path,
+                      std::uint64_t seed, const TrialOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Rng crowd_rng(derive_seed(seed, "crowd"));
+  Rng world_rng(derive_seed(seed, "world"));
+  Rng vehicle_rng(derive_seed(seed, "vehicle"));
+  Rng planner_rng(derive_seed(seed, "planner"));
+
+  const auto& spec = scenario.vehicle;
+  const auto& simspec = scenario.simulation;
+  VehicleState start;
+  start.pose = spec.start;
+  start.speed = spec.start_speed;
+  start.path_arc = path->project(start.pose.position);
+  World world(scenario, generate_crowd(scenario, crowd_rng), start);
+
+  TrialResult r;
+  r.scenario = scenario.name;
+  r.planner = std::string(planner.name());
+  r.seed = seed;
+  r.pedestrians = static_cast<int>(world.pedestrians().size());
+  r.min_clearance_m = world.clearance();
+
+  std::string* trace = options.trace;
+  if (trace) {
+    trace->clear();
+    begin_trace(*trace, scenario, r.planner, seed, *path);
+    append_step(*trace, true, world, SpeedAction::kMaintain, {}, nullptr);
+  }
+
+  std::vector<double> planning_ms;
+  double trials_sum = 0.0;
+  double speed = spec.start_speed;
+  Observation obs;
+  const double dt = simspec.physics_dt();
+  const double eps = 1e-9;
+  bool done = false;
+  while (!done && world.time() < simspec.time_limit - eps) {
+    const Path* replanned = nullptr;
+    if (options.replan) {
+      if (auto p = options.replan(world.vehicle().pose, *path)) {
+        path = std::move(p);
+        replanned = path.get();
+      }
+    }
+    obs.time = world.time();
+    obs.vehicle = world.vehicle().pose;
+    obs.speed = world.vehicle().speed;
+    obs.path = path.get();
+    obs.path_arc = replanned ? path->project(obs.vehicle.position) : world.vehicle().path_arc;
+    obs.pedestrians.clear();
+    for (const auto& p : world.pedestrians()) {
+      obs.pedestrians.push_back({p.id, p.agent.position, p.agent.velocity, p.agent.radius});
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    Command cmd = planner.decide(obs, planner_rng);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    planning_ms.push_back(ms);
+    const DecisionStats stats = planner.last_stats();
+    trials_sum += static_cast<double>(stats.trials);
+    if (stats.timeout) ++r.timeouts;
+    ++r.decisions;
+    if (cmd.path && !cmd.path->empty()) {
+      path = cmd.path;
+      replanned = path.get();
+    }
+    if (!cmd.target_speed) {
+      if (cmd.action == SpeedAction::kAccelerate) ++r.accelerations;
+      if (cmd.action == SpeedAction::kDecelerate) ++r.decelerations;
+    }
+    speed = next_speed(spec, simspec.planner_period, world.vehicle().speed, cmd, vehicle_rng);
+
+    for (int sub = 0; sub < simspec.substeps; ++sub) {
+      const double steering =
+          cmd.steering ? std::clamp(*cmd.steering, -spec.max_steer, spec.max_steer)
+                       : pure_pursuit_steering(spec, world.vehicle(), *path);
+      const auto& hits = world.step(speed, steering, *path, world_rng);
+      r.collisions += static_cast<int>(hits.size());
+      r.min_clearance_m = std::min(r.min_clearance_m, world.clearance());
+      r.distance_m += speed * dt;
+      if (trace) {
+        append_step(*trace, false, world, sub == 0 ? cmd.action : SpeedAction::kMaintain, hits,
+                    sub == 0 ? replanned : nullptr);
+      }
+      if ((world.vehicle().pose.position - spec.goal).norm() <= spec.goal_tolerance) {
+        r.reached_goal = true;
+        done = true;
+        break;
+      }
+    }
+  }
+  r.sim_time_s = world.time();
+  r.travel_time_s = world.time();
+  r.collided = r.collisions > 0;
+  r.mean_speed = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
+  if (!planning_ms.empty()) {
+    double sum = 0.0;
+    for (const double x : planning_ms) sum += x;
+    r.planning_ms_mean = sum / static_cast<double>(planning_ms.size());
+    r.planning_ms_p50 = percentile(planning_ms, 0.50);
+    r.planning_ms_p95 = percentile(planning_ms, 0.95);
+    r.planning_ms_p99 = percentile(planning_ms, 0.99);
+    r.planning_ms_max = percentile(planning_ms, 1.0);
+    r.mean_despot_trials = trials_sum / static_cast<double>(planning_ms.size());
+  }
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  if (trace) {
+    *trace += "\n],\"result\":" + r.to_json(false).dump() + "}\n";
+  }
+  return r;
+}
+
+nlohmann::json TrialResult::to_json(bool with_timing) const {
+  nlohmann::json j;
+  j["scenario"] = scenario;
+  j["planner"] = planner;
+  j["seed"] = seed;
+  j["reached_goal"] = reached_goal;
+  j["travel_time_s"] = travel_time_s;
+  j["collisions"] = collisions;
+  j["collided"] = collided;
+  j["accelerations"] = accelerations;
+  j["decelerations"] = decelerations;
+  j["min_clearance_m"] = std::isfinite(min_clearance_m) ? nlohmann::json(min_clearance_m)
+                                                        : nlohmann::json(nullptr);
+  j["distance_m"] = distance_m;
+  j["mean_speed"] = mean_speed;
+  j["decisions"] = decisions;
+  j["despot_trials_per_decision"] = mean_despot_trials;
+  j["pedestrians"] = pedestrians;
+  j["sim_time_s"] = sim_time_s;
+  if (!with_timing) return j;
+  j["planning_ms"] = {{"mean", planning_ms_mean}, {"p50", planning_ms_p50},
+                      {"p95", planning_ms_p95},   {"p99", planning_ms_p99},
+                      {"max", planning_ms_max}};
+  j["timeouts"] = timeouts;
+  j["wall_time_s"] = wall_time_s;
+  j["realtime_factor"] = realtime_factor;
+  return j;
+}
+
+TrialResult TrialResult::from_json(const nlohmann::json& j) {
+  TrialResult r;
+  r.scenario = j.at("scenario").get<std::string>();
+  r.planner = j.at("planner").get<std::string>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  r.reached_goal = j.at("reached_goal").get<bool>();
+  r.travel_time_s = j.at("travel_time_s").get<double>();
+  r.collisions = j.at("collisions").get<int>();
+  r.collided = j.at("collided").get<bool>();
+  r.accelerations = j.at("accelerations").get<int>();
+  r.decelerations = j.at("decelerations").get<int>();
+  r.min_clearance_m = j.at("min_clearance_m").is_null()
+                          ? std::numeric_limits<double>::infinity()
+                          : j.at("min_clearance_m").get<double>();
+  r.distance_m = j.at("distance_m").get<double>();
+  r.mean_speed = j.at("mean_speed").get<double>();
+  r.decisions = j.at("decisions").get<int>();
+  const auto& pm = j.at("planning_ms");
+  r.planning_ms_mean = pm.at("mean").get<double>();
+  r.planning_ms_p50 = pm.at("p50").get<double>();
+  r.planning_ms_p95 = pm.at("p95").get<double>();
+  r.planning_ms_p99 = pm.at("p99").get<double>();
+  r.planning_ms_max = pm.at("max").get<double>();
+  r.timeouts = j.at("timeouts").get<int>();
+  r.mean_despot_trials = j.at("despot_trials_per_decision").get<double>();
+  r.pedestrians = j.at("pedestrians").get<int>();
+  r.sim_time_s = j.at("sim_time_s").get<double>();
+  r.wall_time_s = j.at("wall_time_s").get<double>();
+  r.realtime_factor = j.at("realtime_factor").get<double>();
+  return r;
+}
+
+}  // namespace porca::sim

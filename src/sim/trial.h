@@ -1,0 +1,69 @@
+// One trial end to end (ARCHITECTURE.md, "one tick of a trial"): the world, the planner every
+// planner period, the metrics, and on request a per-step trace.
+//
+// Streams: the crowd's initial state from derive_seed(seed, "crowd"), the world's noise and new
+// goals from derive_seed(seed, "world"), the vehicle's control noise from (seed, "vehicle"), the
+// planner's own stream from (seed, "planner"). So every planner meets the same crowd for the same
+// seed, and a trial's numbers depend on nothing but (scenario, planner, parameters, seed).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/planner_interface.h"
+#include "sim/scenario.h"
+
+namespace porca::sim {
+
+struct TrialResult {
+  std::string scenario;
+  std::string planner;
+  std::uint64_t seed = 0;
+  bool reached_goal = false;
+  double travel_time_s = 0.0;  ///< Time to the goal (valid when reached_goal), else the time run.
+  int collisions = 0;          ///< New vehicle-pedestrian contacts while moving.
+  bool collided = false;
+  int accelerations = 0;       ///< ACCELERATE actions chosen.
+  int decelerations = 0;       ///< DECELERATE actions chosen.
+  double min_clearance_m = 0.0;  ///< Smallest footprint-to-pedestrian distance (negative: overlap).
+  double distance_m = 0.0;     ///< Distance driven.
+  double mean_speed = 0.0;     ///< distance_m / time run.
+  int decisions = 0;
+  double planning_ms_mean = 0.0, planning_ms_p50 = 0.0, planning_ms_p95 = 0.0,
+         planning_ms_p99 = 0.0, planning_ms_max = 0.0;
+  int timeouts = 0;            ///< Decisions whose budget ran out.
+  double mean_despot_trials = 0.0;  ///< Per decision (POMDP planners; else 0).
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double realtime_factor = 0.0;  ///< sim_time_s / wall_time_s.
+  int pedestrians = 0;
+
+  /// The fields of `porca run` and of one trials.jsonl line. wall-clock fields are the only
+  /// ones that vary between identical runs.
+  /// Without timing, only fields that are the same in every identical run (for traces).
+  nlohmann::json to_json(bool with_timing = true) const;
+  static TrialResult from_json(const nlohmann::json& j);
+};
+
+struct TrialOptions {
+  /// Called every planner period when the scenario's path is "plan": a new path from the
+  /// vehicle's pose, or null to keep the current one.
+  std::function<std::shared_ptr<const Path>(const Pose& pose, const Path& current)> replan;
+  /// When set, the whole trial is written here as JSON (see docs/SCENARIOS.md, "trace").
+  std::string* trace = nullptr;
+};
+
+/// Runs one trial. `path` is the initial path (the scenario's waypoints or a planned one).
+TrialResult run_trial(const Scenario& scenario, Planner& planner,
+                      std::shared_ptr<const Path> path, std::uint64_t seed,
+                      const TrialOptions& options = {});
+
+/// The scenario's waypoint path (throws InputError for "plan": the caller must plan it).
+std::shared_ptr<const Path> waypoint_path(const Scenario& scenario);
+
+}  // namespace porca::sim

@@ -1,0 +1,282 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <box2d/box2d.h>
+
+#include "models/preferred_velocity.h"
+#include "models/vehicle_footprint.h"
+#include "sim/input_error.h"
+
+namespace porca::sim {
+
+namespace {
+
+// Fixture tags (b2FixtureUserData::pointer).
+constexpr std::uintptr_t kTagStatic = 0;
+constexpr std::uintptr_t kTagVehicle = 1;
+constexpr std::uintptr_t kTagPedestrianBase = 2;
+
+b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+
+bool placeable(const Scenario& s, const std::vector<Pedestrian>& crowd, const Vec2& p,
+               double radius, double gap, const models::VehicleAgent& start) {
+  if (!s.bounds.contains(p)) return false;
+  if (p.x() - radius < s.bounds.min.x() || p.x() + radius > s.bounds.max.x() ||
+      p.y() - radius < s.bounds.min.y() || p.y() + radius > s.bounds.max.y()) {
+    return false;
+  }
+  if (inside_any_obstacle(s.obstacles, p) || distance_to_obstacles(s.obstacles, p) < radius + gap) {
+    return false;
+  }
+  if (models::distance_to_footprint(start, p) < radius + s.crowd.vehicle_clearance) return false;
+  for (const auto& q : crowd) {
+    const double min_d = radius + q.agent.radius + gap;
+    if ((q.agent.position - p).squaredNorm() < min_d * min_d) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Pedestrian> generate_crowd(const Scenario& s, Rng& rng) {
+  std::vector<Pedestrian> crowd;
+  int next_id = 0;
+  for (const auto& spec : s.crowd.pedestrians) {
+    Pedestrian p;
+    p.id = next_id++;
+    p.agent.position = spec.position;
+    p.agent.velocity = spec.velocity;
+    p.agent.radius = spec.radius;
+    p.agent.max_speed = spec.max_speed;
+    p.intention = spec.intention;
+    p.pref_speed = spec.pref_speed;
+    crowd.push_back(p);
+  }
+  models::VehicleAgent start;
+  start.position = s.vehicle.start.position;
+  start.heading = s.vehicle.start.heading;
+  start.length = s.vehicle.length;
+  start.width = s.vehicle.width;
+  for (std::size_t g = 0; g < s.crowd.generators.size(); ++g) {
+    const auto& gen = s.crowd.generators[g];
+    for (int k = 0; k < gen.count; ++k) {
+      Pedestrian p;
+      p.id = next_id++;
+      p.agent.radius = gen.radius;
+      p.agent.max_speed = gen.max_speed;
+      bool placed = false;
+      for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
+        const Vec2 pos(rng.uniform(gen.region.min.x(), gen.region.max.x()),
+                       rng.uniform(gen.region.min.y(), gen.region.max.y()));
+        if (placeable(s, crowd, pos, gen.radius, gen.min_gap, start)) {
+          p.agent.position = pos;
+          placed = true;
+        }
+      }
+      if (!placed) {
+        throw InputError(s.file + ": /crowd/generators/" + std::to_string(g) +
+                         "/count: value " + std::to_string(gen.count) +
+                         " is too many: only " + std::to_string(k) +
+                         " pedestrians fit in the region with radius and min_gap clear of "
+                         "obstacles, the vehicle and each other");
+      }
+      const bool stop = gen.stop_fraction > 0 && rng.uniform() < gen.stop_fraction;
+      p.intention = stop ? kStopIntention
+                         : gen.goals[static_cast<std::size_t>(rng.below(gen.goals.size()))];
+      p.pref_speed = gen.pref_speed_min == gen.pref_speed_max
+                         ? gen.pref_speed_min
+                         : rng.uniform(gen.pref_speed_min, gen.pref_speed_max);
+      if (gen.start_moving && p.intention != kStopIntention) {
+        const Vec2 to = s.goals[static_cast<std::size_t>(p.intention)] - p.agent.position;
+        if (to.norm() > 1e-9) p.agent.velocity = p.pref_speed * to.normalized();
+      }
+      crowd.push_back(p);
+    }
+  }
+  return crowd;
+}
+
+class World::ContactListener final : public b2ContactListener {
+ public:
+  explicit ContactListener(std::vector<int>& hits) : hits_(hits) {}
+  void BeginContact(b2Contact* contact) override {
+    const auto a = contact->GetFixtureA()->GetUserData().pointer;
+    const auto b = contact->GetFixtureB()->GetUserData().pointer;
+    if (a == kTagVehicle && b >= kTagPedestrianBase) hits_.push_back(static_cast<int>(b - kTagPedestrianBase));
+    if (b == kTagVehicle && a >= kTagPedestrianBase) hits_.push_back(static_cast<int>(a - kTagPedestrianBase));
+  }
+
+ private:
+  std::vector<int>& hits_;
+};
+
+World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const VehicleState& vehicle)
+    : scenario_(scenario), pedestrians_(std::move(crowd)), vehicle_(vehicle) {
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  world_->SetAllowSleeping(false);
+  listener_ = std::make_unique<ContactListener>(new_collisions_);
+  world_->SetContactListener(listener_.get());
+
+  // Static geometry: obstacles (outward normals: counter-clockwise loops) and the bounds
+  // (inward normals: the box's corners clockwise).
+  {
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    b2Body* body = world_->CreateBody(&def);
+    auto add_loop = [&](const std::vector<Vec2>& pts) {
+      std::vector<b2Vec2> v;
+      for (const auto& p : pts) v.push_back(to_b2(p));
+      b2ChainShape chain;
+      chain.CreateLoop(v.data(), static_cast<int32>(v.size()));
+      b2FixtureDef fd;
+      fd.shape = &chain;
+      fd.friction = 0.0f;
+      fd.userData.pointer = kTagStatic;
+      body->CreateFixture(&fd);
+    };
+    for (const auto& poly : scenario_.obstacles) add_loop(poly);
+    const Box& b = scenario_.bounds;
+    add_loop({b.min, Vec2(b.min.x(), b.max.y()), b.max, Vec2(b.max.x(), b.min.y())});
+  }
+
+  for (const auto& p : pedestrians_) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = to_b2(p.agent.position);
+    def.linearVelocity = to_b2(p.agent.velocity);
+    def.fixedRotation = true;
+    def.allowSleep = false;
+    def.bullet = false;
+    b2Body* body = world_->CreateBody(&def);
+    b2CircleShape circle;
+    circle.m_radius = static_cast<float>(p.agent.radius);
+    b2FixtureDef fd;
+    fd.shape = &circle;
+    fd.density = 1.0f;
+    fd.friction = 0.0f;
+    fd.restitution = 0.0f;
+    fd.userData.pointer = kTagPedestrianBase + static_cast<std::uintptr_t>(p.id);
+    body->CreateFixture(&fd);
+    bodies_.push_back(body);
+  }
+
+  {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position = to_b2(vehicle_.pose.position);
+    def.angle = static_cast<float>(vehicle_.pose.heading);
+    def.allowSleep = false;
+    vehicle_body_ = world_->CreateBody(&def);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(0.5 * scenario_.vehicle.length),
+                 static_cast<float>(0.5 * scenario_.vehicle.width));
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.friction = 0.0f;
+    // A sensor: contacts are reported but nobody is pushed. Pedestrians avoid the vehicle by
+    // their own model; a kinematic box shoving people about would make one collision many.
+    fd.isSensor = true;
+    fd.userData.pointer = kTagVehicle;
+    vehicle_body_->CreateFixture(&fd);
+  }
+  agents_.resize(pedestrians_.size());
+}
+
+World::~World() = default;
+
+models::VehicleAgent World::vehicle_agent() const {
+  models::VehicleAgent v;
+  v.position = vehicle_.pose.position;
+  v.heading = vehicle_.pose.heading;
+  v.velocity = vehicle_.speed * Vec2(std::cos(v.heading), std::sin(v.heading));
+  v.length = scenario_.vehicle.length;
+  v.width = scenario_.vehicle.width;
+  return v;
+}
+
+double World::clearance() const {
+  const auto v = vehicle_agent();
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : pedestrians_) {
+    best = std::min(best, models::distance_to_footprint(v, p.agent.position) - p.agent.radius);
+  }
+  return best;
+}
+
+void World::update_preferred_velocities(Rng& rng) {
+  const double dt = scenario_.simulation.physics_dt();
+  const auto& crowd = scenario_.crowd;
+  for (auto& p : pedestrians_) {
+    if (p.intention == kStopIntention) {
+      p.agent.pref_velocity = Vec2::Zero();
+      continue;
+    }
+    Vec2 goal = scenario_.goals[static_cast<std::size_t>(p.intention)];
+    if ((goal - p.agent.position).norm() <= crowd.goal_radius) {
+      if (crowd.at_goal == AtGoal::kStop) {
+        p.intention = kStopIntention;
+        p.agent.pref_velocity = Vec2::Zero();
+        continue;
+      }
+      // A new goal, uniformly among the others.
+      const auto n = scenario_.goals.size();
+      auto next = static_cast<int>(rng.below(n - 1));
+      if (next >= p.intention) ++next;
+      p.intention = next;
+      goal = scenario_.goals[static_cast<std::size_t>(next)];
+    }
+    p.agent.pref_velocity = models::preferred_velocity_toward(p.agent.position, goal, p.pref_speed, dt);
+    if (crowd.noise > 0) {
+      p.agent.pref_velocity += Vec2(rng.normal(0.0, crowd.noise), rng.normal(0.0, crowd.noise));
+    }
+  }
+}
+
+const std::vector<int>& World::step(double speed, double steering, const Path& path, Rng& rng) {
+  const double dt = scenario_.simulation.physics_dt();
+  update_preferred_velocities(rng);
+
+  // Phase one: every pedestrian's new velocity from this snapshot.
+  for (std::size_t i = 0; i < pedestrians_.size(); ++i) agents_[i] = pedestrians_[i].agent;
+  const models::VehicleAgent va = vehicle_agent();
+  models::CrowdView view{agents_, scenario_.obstacle_set.get(), {&va, 1}};
+  workspace_.updates.resize(agents_.size());
+  scenario_.crowd_model->compute(view, dt, workspace_.updates, workspace_);
+  for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
+    const auto& u = workspace_.updates[i];
+    pedestrians_[i].agent.patience = u.patience;
+    bodies_[i]->SetLinearVelocity(to_b2(u.velocity));
+  }
+
+  // The vehicle: our pose is authoritative; Box2D gets the velocity that carries it there.
+  const Pose next = step_pose(scenario_.vehicle, vehicle_.pose, speed, steering, dt);
+  const double dh = std::remainder(next.heading - vehicle_.pose.heading, 2.0 * M_PI);
+  vehicle_body_->SetLinearVelocity(to_b2((next.position - vehicle_.pose.position) / dt));
+  vehicle_body_->SetAngularVelocity(static_cast<float>(dh / dt));
+
+  new_collisions_.clear();
+  world_->Step(static_cast<float>(dt), 8, 3);
+
+  vehicle_.pose = next;
+  vehicle_.speed = speed;
+  vehicle_.steering = steering;
+  vehicle_.path_arc = path.project(next.position, vehicle_.path_arc, 3.0 + speed * dt);
+  vehicle_body_->SetTransform(to_b2(next.position), static_cast<float>(next.heading));
+  for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
+    const b2Vec2 p = bodies_[i]->GetPosition();
+    const b2Vec2 v = bodies_[i]->GetLinearVelocity();
+    pedestrians_[i].agent.position = Vec2(p.x, p.y);
+    pedestrians_[i].agent.velocity = Vec2(v.x, v.y);
+  }
+  time_ += dt;
+  if (speed <= scenario_.simulation.collision_speed) new_collisions_.clear();
+  std::sort(new_collisions_.begin(), new_collisions_.end());
+  new_collisions_.erase(std::unique(new_collisions_.begin(), new_collisions_.end()),
+                        new_collisions_.end());
+  return new_collisions_;
+}
+
+}  // namespace porca::sim

@@ -1,0 +1,110 @@
+// porca run / validate / list / render through the command line.
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.h"
+
+namespace porca::testing {
+namespace {
+
+const std::string kScenarios = std::string(PORCA_SOURCE_DIR) + "/scenarios/";
+
+TEST(RunCli, PrintsTheTrialFieldsAsOneJsonLine) {
+  const auto r = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --planner const-speed --seed 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"scenario", "planner", "seed", "reached_goal", "travel_time_s", "collisions",
+                          "collided", "accelerations", "decelerations", "min_clearance_m", "decisions",
+                          "planning_ms", "sim_time_s", "wall_time_s", "realtime_factor"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"mean", "p95", "max"}) EXPECT_TRUE(j["planning_ms"].contains(key)) << key;
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["scenario"], "oncoming_crowd");
+}
+
+TEST(RunCli, SpeedFlagSetsConstSpeed) {
+  const auto r = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --planner const-speed --speed 0.9");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["mean_speed"].get<double>(), 0.9, 1e-9);
+}
+
+TEST(RunCli, TraceRendersToSvgAndIsReproducible) {
+  TempDir dir;
+  const std::string base = "run --scenario " + kScenarios + "stationary_crowd.json --planner const-speed --seed 4 --trace ";
+  ASSERT_EQ(run_porca(base + dir.file("a.json")).status, 0);
+  ASSERT_EQ(run_porca(base + dir.file("b.json")).status, 0);
+  EXPECT_EQ(read_text(dir.file("a.json")), read_text(dir.file("b.json")));
+  const auto t = nlohmann::json::parse(read_text(dir.file("a.json")));
+  ASSERT_GT(t["steps"].size(), 10u);
+  const auto& p = t["steps"][0]["pedestrians"][0];
+  EXPECT_EQ(p.size(), 7u);  // id, x, y, vx, vy, hidden intention, hidden patience
+  const auto r = run_porca("render " + dir.file("a.json") + " -o " + dir.file("a.svg"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = read_text(dir.file("a.svg"));
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("polyline"), std::string::npos);
+}
+
+TEST(RunCli, ValidateAcceptsTheShippedScenarios) {
+  const auto r = run_porca("validate " + kScenarios + "stationary_crowd.json " + kScenarios +
+                           "oncoming_crowd.json " + kScenarios + "plaza_150.json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ok"), std::string::npos);
+}
+
+TEST(RunCli, ListNamesScenariosPlannersAndModels) {
+  const auto r = run_porca("list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* s : {"stationary_crowd", "oncoming_crowd", "plaza_150", "const-speed", "porca", "orca"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  }
+}
+
+struct BadRun {
+  const char* name;
+  const char* file_text;  ///< Scenario file content; empty: use args as they are.
+  const char* args;
+  const char* expect;     ///< In the one-line message.
+};
+
+class RunCliBad : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(RunCliBad, OneLineExitTwo) {
+  TempDir dir;
+  std::string args = GetParam().args;
+  if (GetParam().file_text[0] != '\0') {
+    const auto f = dir.write("s.json", GetParam().file_text);
+    args = "validate " + f;
+  }
+  const auto r = run_porca(args);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RunCliBad,
+    ::testing::Values(
+        BadRun{"SyntaxError", "{\"world\": ", "", "not valid JSON"},
+        BadRun{"NotAnObject", "[1, 2]", "", "s.json"},
+        BadRun{"UnknownKeyViaValidate",
+               R"({"world": {"bounds": [[0,0],[10,10]], "walls": []}})", "", "/world/walls"},
+        BadRun{"UnknownPlanner", "", "run --scenario oncoming_crowd --planner teleport", "unknown planner 'teleport'"},
+        BadRun{"UnknownScenario", "", "run --scenario nowhere --planner const-speed", "nowhere"},
+        BadRun{"BadParam", "", "run --scenario oncoming_crowd --planner const-speed --param const-speed.sped=1",
+               "const-speed.sped"},
+        BadRun{"MalformedParam", "", "run --scenario oncoming_crowd --planner const-speed --param speed",
+               "PLANNER.NAME=VALUE"},
+        BadRun{"ParamOutOfRange", "", "run --scenario oncoming_crowd --planner const-speed --param const-speed.speed=7",
+               "const-speed.speed"},
+        BadRun{"NegativeSpeedFlag", "", "run --scenario oncoming_crowd --planner const-speed --speed -1", "--speed"},
+        BadRun{"RenderNotATrace", "", "render /dev/null -o /tmp/x.svg", "/dev/null"}));
+
+}  // namespace
+}  // namespace porca::testing

@@ -1,0 +1,166 @@
+// The crowd world end to end: collisions, arrival times, obstacles, the stop intention,
+// determinism.
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "planners/trial_setup.h"
+#include "sim/scenario.h"
+#include "sim/trial.h"
+#include "sim/world.h"
+#include "sim_test_util.h"
+
+namespace porca::testing {
+namespace {
+
+using nlohmann::json;
+
+TEST(World, DrivingIntoAStandingPedestrianIsExactlyOneCollision) {
+  // Pref-Vel with the stop intention never moves aside: the vehicle drives through it.
+  const auto s = scenario_from(corridor_json(json::parse(R"({
+    "model": "pref-vel", "noise": 0,
+    "pedestrians": [{"position": [8, 0.1], "intention": "stop"}]})")));
+  FixedSpeed planner(0.8);
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  EXPECT_TRUE(r.reached_goal);
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_TRUE(r.collided);
+  EXPECT_LT(r.min_clearance_m, 0.0);
+}
+
+TEST(World, APedestrianWalkingIntoAStoppedVehicleIsNotACollision) {
+  const auto s = scenario_from(corridor_json(json::parse(R"({
+    "model": "pref-vel", "noise": 0,
+    "pedestrians": [{"position": [6, 0], "intention": 0}]})")));
+  FixedSpeed planner(0.0);
+  sim::Scenario limited = s;
+  limited.simulation.time_limit = 15;
+  const auto r = sim::run_trial(limited, planner, sim::waypoint_path(limited), 1);
+  EXPECT_FALSE(r.reached_goal);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.min_clearance_m, 0.0);  // it did walk through the vehicle
+}
+
+TEST(World, AClearPathTakesItsLengthOverMaxSpeedPlusTheAccelerationTime) {
+  const auto s = scenario_from(corridor_json(json::parse(R"({
+    "noise": 0, "pedestrians": [{"position": [-3, 7], "intention": "stop"}]})")));
+  FixedAction planner(sim::SpeedAction::kAccelerate);
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  ASSERT_TRUE(r.reached_goal);
+  // 16 m less the 0.5 m tolerance at 1 m/s, plus the ramp: 0 -> 1 m/s in three 1/3 s steps
+  // covers 2/3 m in 1 s, i.e. it costs 1/3 s; arrival is counted at the end of a step.
+  const double expected = (16.0 - 0.5) / 1.0 + 1.0 / 3.0;
+  EXPECT_GE(r.travel_time_s, expected - 1e-9);
+  EXPECT_LE(r.travel_time_s, expected + 1.0 / 3.0 + 1e-9);
+  EXPECT_EQ(r.accelerations, r.decisions);
+  EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(World, PedestriansNeverOverlapStaticObstacles) {
+  // A crowd forced through a gap between two blocks, with the vehicle out of the way.
+  json j = corridor_json(json::parse(R"({
+    "model": "porca", "noise": 0.1, "at_goal": "new_goal",
+    "generators": [{"region": [[-3, -7], [19, 7]], "count": 60, "start_moving": true}]})"));
+  j["world"]["obstacles"] = json::parse(R"([
+    [[6, -8], [9, -8], [9, -0.6], [6, -0.6]],
+    [[6, 0.6], [9, 0.6], [9, 8], [6, 8]]])");
+  j["goals"] = json::parse("[[-3, 0], [20, 0]]");
+  j["vehicle"]["start"]["position"] = json::array({-2.5, -6});
+  j["vehicle"]["goal"] = json::array({-2.5, -5});
+  j["path"]["waypoints"] = json::parse("[[-2.5, -6], [-2.5, -5]]");
+  j["simulation"]["time_limit"] = 60;
+  const auto s = scenario_from(j);
+  FixedSpeed planner(0.0);
+  std::string trace;
+  sim::TrialOptions opts;
+  opts.trace = &trace;
+  sim::run_trial(s, planner, sim::waypoint_path(s), 7, opts);
+  const auto t = json::parse(trace);
+  int checked = 0;
+  for (const auto& step : t["steps"]) {
+    for (const auto& p : step["pedestrians"]) {
+      const sim::Vec2 pos(p[1].get<double>(), p[2].get<double>());
+      ASSERT_FALSE(sim::inside_any_obstacle(s.obstacles, pos)) << step["t"];
+      // Box2D keeps a 0.005 m slop and a 0.01 m skin on chain edges.
+      ASSERT_GE(sim::distance_to_obstacles(s.obstacles, pos), 0.3 - 0.02) << step["t"];
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60 * 170);
+}
+
+TEST(World, TheStopIntentionStandsUntilTheVehicleComesCloseThenStepsAside) {
+  const auto s = scenario_from(corridor_json(json::parse(R"({
+    "model": "porca", "noise": 0,
+    "pedestrians": [{"position": [8, 0.2], "intention": "stop"}]})")));
+  FixedSpeed planner(0.6);
+  std::string trace;
+  sim::TrialOptions opts;
+  opts.trace = &trace;
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1, opts);
+  EXPECT_EQ(r.collisions, 0);
+  const auto t = json::parse(trace);
+  double max_far_motion = 0.0, max_lateral = 0.0;
+  for (const auto& step : t["steps"]) {
+    const auto& p = step["pedestrians"][0];
+    const double moved = std::hypot(p[1].get<double>() - 8.0, p[2].get<double>() - 0.2);
+    const double vehicle_gap = 8.0 - step["vehicle"]["x"].get<double>();
+    if (vehicle_gap > 4.0) max_far_motion = std::max(max_far_motion, moved);
+    max_lateral = std::max(max_lateral, std::fabs(p[2].get<double>() - 0.2));
+  }
+  EXPECT_LT(max_far_motion, 1e-6);  // stands still while the vehicle is far
+  EXPECT_GT(max_lateral, 0.4);      // then steps out of the way
+}
+
+TEST(World, SameSeedGivesAByteIdenticalTrace) {
+  const auto s = sim::load_scenario(sim::resolve_scenario_path("oncoming_crowd"));
+  const auto trace_of = [&](std::uint64_t seed) {
+    std::string trace;
+    planners::run_named_trial(s, "const-speed", {}, seed, &trace);
+    return trace;
+  };
+  const std::string a = trace_of(11);
+  const std::string b = trace_of(11);
+  const std::string c = trace_of(12);
+  EXPECT_EQ(std::hash<std::string>{}(a), std::hash<std::string>{}(b));
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(World, TrialsOnOneAndTwoThreadsAgree) {
+  const auto s = sim::load_scenario(sim::resolve_scenario_path("plaza_150"));
+  const int n = 4;
+  std::vector<std::string> one(n), two(n);
+  for (int i = 0; i < n; ++i) {
+    one[static_cast<std::size_t>(i)] =
+        planners::run_named_trial(s, "const-speed", {}, 100 + static_cast<unsigned>(i))
+            .to_json(false).dump();
+  }
+#pragma omp parallel for num_threads(2) schedule(dynamic, 1)
+  for (int i = 0; i < n; ++i) {
+    two[static_cast<std::size_t>(i)] =
+        planners::run_named_trial(s, "const-speed", {}, 100 + static_cast<unsigned>(i))
+            .to_json(false).dump();
+  }
+  EXPECT_EQ(one, two);
+}
+
+TEST(World, GeneratedCrowdsKeepTheirGapsAndIntentions) {
+  const auto s = sim::load_scenario(sim::resolve_scenario_path("stationary_crowd"));
+  Rng rng(5);
+  const auto crowd = sim::generate_crowd(s, rng);
+  ASSERT_EQ(crowd.size(), 40u);
+  for (std::size_t i = 0; i < crowd.size(); ++i) {
+    EXPECT_EQ(crowd[i].intention, sim::kStopIntention);
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GE((crowd[i].agent.position - crowd[j].agent.position).norm(), 0.6 + 0.2 - 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace porca::testing
