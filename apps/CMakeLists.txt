@@ -1,2 +1,2 @@
-add_executable(porca porca.cpp cmd_crowd.cpp cmd_run.cpp cmd_render.cpp)
+add_executable(porca porca.cpp cmd_crowd.cpp cmd_run.cpp cmd_render.cpp cmd_path.cpp)
 target_link_libraries(porca PRIVATE porca_planners porca_sim CLI11::CLI11 porca_flags)

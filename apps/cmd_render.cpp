@@ -165,7 +165,7 @@ void render(const RenderOptions& o) {
     svg << "</g>\n";
     const auto& r = trace.value("result", nlohmann::json::object());
     svg << "<text x=\"" << x0 + 0.3 << "\" y=\"" << -y1 - 0.6
-        << "\" font-size=\"0.8\" font-family=\"sans-serif\">" << trace.value("scenario", "")
+        << "\" font-size=\"0.6\" font-family=\"sans-serif\">" << trace.value("scenario", "")
         << " / " << trace.value("planner", "") << " / seed " << trace.value("seed", 0)
         << (r.value("reached_goal", false) ? " / reached in " : " / not reached after ")
         << r.value("travel_time_s", 0.0) << " s / collisions " << r.value("collisions", 0)

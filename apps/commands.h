@@ -14,5 +14,6 @@ struct ExitCode {
 void add_crowd_commands(CLI::App& app);   // crowd, crowd-bench
 void add_run_commands(CLI::App& app);     // run, validate, list
 void add_render_commands(CLI::App& app);  // render
+void add_path_commands(CLI::App& app);    // path
 
 }  // namespace porca::cli

@@ -20,6 +20,11 @@ target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 set_property(TARGET sim_tests PROPERTY WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+add_executable(planners_tests planners/hybrid_astar_test.cpp planners/baselines_test.cpp)
+target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
+target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+gtest_discover_tests(planners_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_executable(cli_tests cli/crowd_cli_test.cpp cli/run_cli_test.cpp cli/cli_test_util.cpp)
 target_link_libraries(cli_tests PRIVATE porca_sim GTest::gtest_main porca_flags)
 target_compile_definitions(cli_tests PRIVATE

@@ -1,6 +1,11 @@
 # Path and speed planners: the baselines, hybrid A*, the intention POMDP and DESPOT.
 add_library(porca_planners STATIC
+  path/distance_grid.cpp
+  path/dubins.cpp
+  path/hybrid_astar.cpp
+  dynamic_hybrid_astar.cpp
   planner_params.cpp
+  reactive.cpp
   registry.cpp
   trial_setup.cpp)
 target_include_directories(porca_planners PUBLIC ${PROJECT_SOURCE_DIR}/src)

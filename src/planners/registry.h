@@ -10,6 +10,10 @@
 #include "sim/scenario.h"
 
 namespace porca::planners {
+class ScenarioContext;
+}
+
+namespace porca::planners {
 
 struct ParamInfo {
   std::string name;
@@ -31,7 +35,7 @@ void validate_params(const PlannerParams& params);
 
 /// A planner for one trial of `scenario`. Throws InputError for an unknown name (listing the
 /// known ones) or a bad parameter value.
-std::unique_ptr<sim::Planner> make_planner(const std::string& name, const sim::Scenario& scenario,
+std::unique_ptr<sim::Planner> make_planner(const std::string& name, const ScenarioContext& context,
                                            const PlannerParams& params);
 
 }  // namespace porca::planners

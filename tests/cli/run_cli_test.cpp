@@ -108,3 +108,51 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace porca::testing
+
+namespace porca::testing {
+namespace {
+
+TEST(PathCli, PrintsLengthNodesMsAndWritesThePath) {
+  TempDir dir;
+  const auto r = run_porca("path --scenario " + kScenarios + "plaza_150.json --out " + dir.file("p.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["length_m"].get<double>(), 38.0);  // at least the straight-line distance
+  EXPECT_GT(j["nodes"].get<int>(), 0);
+  EXPECT_TRUE(j.contains("ms"));
+  const auto p = nlohmann::json::parse(read_text(dir.file("p.json")));
+  EXPECT_GT(p["points"].size(), 100u);
+}
+
+TEST(PathCli, AnEnclosedGoalIsAnErrorNotAHang) {
+  TempDir dir;
+  const auto f = dir.write("s.json", R"({
+    "world": {"bounds": [[0, 0], [20, 20]], "obstacles": [
+      [[10, 10], [16, 10], [16, 11], [10, 11]], [[15, 11], [16, 11], [16, 16], [15, 16]],
+      [[10, 15], [15, 15], [15, 16], [10, 16]], [[10, 11], [11, 11], [11, 15], [10, 15]]]},
+    "vehicle": {"start": {"position": [3, 3]}, "goal": [13, 13]},
+    "path": "plan",
+    "crowd": {"pedestrians": [{"position": [19, 1], "intention": "stop"}]}})");
+  for (const std::string cmd : {"path --scenario ", "run --planner const-speed --scenario "}) {
+    const auto r = run_porca(cmd + f);
+    EXPECT_EQ(r.status, 2) << cmd << r.err;
+    EXPECT_NE(r.err.find("no path"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(RunCli, EveryBaselineRunsOnEveryScenario) {
+  for (const char* planner : {"const-speed", "reactive", "dynamic-hybrid-astar"}) {
+    for (const char* scenario : {"stationary_crowd", "oncoming_crowd", "plaza_150"}) {
+      const auto r = run_porca(std::string("run --scenario ") + kScenarios + scenario +
+                               ".json --planner " + planner + " --seed 2");
+      ASSERT_EQ(r.status, 0) << planner << " " << scenario << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      EXPECT_EQ(j["planner"], planner);
+      EXPECT_GT(j["decisions"].get<int>(), 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace porca::testing

@@ -1,0 +1,141 @@
+#include "planners/dynamic_hybrid_astar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_set>
+
+#include "models/vehicle_footprint.h"
+#include "sim/vehicle.h"
+
+namespace porca::planners {
+
+DynamicHybridAStar::DynamicHybridAStar(const sim::Scenario& scenario,
+                                       const DynamicHybridAStarParams& params)
+    : scenario_(scenario), params_(params), grid_(scenario, 0.1) {}
+
+sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
+  const auto& veh = scenario_.vehicle;
+  const double period = scenario_.simulation.planner_period;
+  const sim::Path& path = *obs.path;
+  stats_ = {};
+
+  struct Near {
+    Vec2 p, v;
+    double r;
+  };
+  std::vector<Near> peds;
+  for (const auto& p : obs.pedestrians) {
+    if ((p.position - obs.vehicle.position).norm() <= params_.range) {
+      peds.push_back({p.position, p.velocity, p.radius + params_.safety_margin});
+    }
+  }
+  struct Node {
+    sim::Pose pose;
+    double speed;
+    int step;     ///< Periods from now.
+    double arc;   ///< Path arc length of the pose.
+    double g;
+    int first;    ///< Index of the first move (action*steering) from the root, -1 at the root.
+  };
+  const int ns = params_.steering_samples;
+  std::vector<double> steers(static_cast<std::size_t>(ns));
+  for (int k = 0; k < ns; ++k) {
+    steers[static_cast<std::size_t>(k)] = ns == 1 ? 0.0 : veh.max_steer * (2.0 * k / (ns - 1) - 1.0);
+  }
+  const int horizon_steps = std::max(1, static_cast<int>(std::lround(params_.horizon / period)));
+  const double remaining0 = path.length() - obs.path_arc;
+  const auto h = [&](const Node& n) {
+    const double to_goal = (veh.goal - n.pose.position).norm();
+    return std::min(std::max(0.0, path.length() - n.arc), to_goal) / veh.max_speed;
+  };
+  const auto collides = [&](const sim::Pose& pose, double t) {
+    if (!grid_.footprint_free(pose, params_.static_margin)) return true;
+    models::VehicleAgent va;
+    va.position = pose.position;
+    va.heading = pose.heading;
+    va.length = veh.length;
+    va.width = veh.width;
+    for (const auto& p : peds) {
+      if (models::distance_to_footprint(va, p.p + t * p.v) < p.r) return true;
+    }
+    return false;
+  };
+
+  std::vector<Node> nodes;
+  nodes.push_back({obs.vehicle, obs.speed, 0, obs.path_arc, 0.0, -1});
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  open.emplace(h(nodes[0]), 0);
+  std::unordered_set<long long> closed;
+  const auto key = [&](const Node& n) {
+    const long long q = static_cast<long long>(std::floor(n.pose.position.x() / params_.cell)) & 0xffff;
+    const long long r = static_cast<long long>(std::floor(n.pose.position.y() / params_.cell)) & 0xffff;
+    double hd = std::fmod(n.pose.heading, 2 * M_PI);
+    if (hd < 0) hd += 2 * M_PI;
+    const long long b = static_cast<long long>(hd / (2 * M_PI) * params_.heading_bins) & 0xff;
+    const long long v = static_cast<long long>(std::lround(n.speed / (veh.acceleration * period))) & 0xff;
+    return (((((q << 16) | r) << 8) | b) << 8 | v) << 8 | (n.step & 0xff);
+  };
+  int best = -1;
+  double best_f = std::numeric_limits<double>::infinity();
+  const sim::SpeedAction actions[3] = {sim::SpeedAction::kAccelerate, sim::SpeedAction::kMaintain,
+                                       sim::SpeedAction::kDecelerate};
+  while (!open.empty() && stats_.nodes < params_.max_expansions) {
+    const auto [f, idx] = open.top();
+    open.pop();
+    const Node n = nodes[static_cast<std::size_t>(idx)];
+    if (!closed.insert(key(n)).second && idx != 0) continue;
+    ++stats_.nodes;
+    stats_.depth = std::max(stats_.depth, n.step);
+    const bool at_goal = (veh.goal - n.pose.position).norm() <= veh.goal_tolerance;
+    if (n.step >= horizon_steps || at_goal) {
+      if (idx != 0 && f < best_f) {
+        best_f = f;
+        best = idx;
+      }
+      break;  // A* order: the first terminal node popped is the cheapest.
+    }
+    for (int a = 0; a < 3; ++a) {
+      const double dv = static_cast<int>(actions[a]) * veh.acceleration * period;
+      const double v = std::clamp(n.speed + dv, 0.0, veh.max_speed);
+      for (int k = 0; k < ns; ++k) {
+        const double steer = steers[static_cast<std::size_t>(k)];
+        sim::Pose p = n.pose;
+        bool hit = false;
+        for (int c = 1; c <= params_.checks && !hit; ++c) {
+          const double t = period * c / params_.checks;
+          p = sim::step_pose(veh, n.pose, v, steer, t);
+          hit = collides(p, n.step * period + t);
+        }
+        if (hit) continue;
+        Node m;
+        m.pose = p;
+        m.speed = v;
+        m.step = n.step + 1;
+        m.arc = path.project(p.position, n.arc, 2.0);
+        const double offset = (path.point_at(m.arc) - p.position).norm();
+        m.g = n.g + period * (1.0 + params_.steer_penalty * std::fabs(steer) / veh.max_steer +
+                              params_.lateral_penalty * offset) +
+              (actions[a] != sim::SpeedAction::kMaintain && v != n.speed ? params_.speed_change_penalty : 0.0);
+        m.first = n.first >= 0 ? n.first : a * ns + k;
+        nodes.push_back(m);
+        open.emplace(m.g + h(m), static_cast<int>(nodes.size() - 1));
+      }
+    }
+  }
+  (void)remaining0;
+  sim::Command cmd;
+  if (best < 0) {
+    stats_.timeout = !open.empty();
+    cmd.action = sim::SpeedAction::kDecelerate;  // no safe plan: brake, keep to the path
+    return cmd;
+  }
+  const int first = nodes[static_cast<std::size_t>(best)].first;
+  cmd.action = actions[first / ns];
+  cmd.steering = steers[static_cast<std::size_t>(first % ns)];
+  return cmd;
+}
+
+}  // namespace porca::planners
