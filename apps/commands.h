@@ -15,5 +15,6 @@ void add_crowd_commands(CLI::App& app);   // crowd, crowd-bench
 void add_run_commands(CLI::App& app);     // run, validate, list
 void add_render_commands(CLI::App& app);  // render
 void add_path_commands(CLI::App& app);    // path
+void add_despot_bench_commands(CLI::App& app);  // despot-bench
 
 }  // namespace porca::cli

@@ -66,7 +66,33 @@ void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max
                         NeighborList& out) const {
   out.entries.clear();
   if (max_neighbors <= 0 || items_.empty()) return;
+  if (items_.size() <= 2 * static_cast<std::size_t>(kMaxLeafSize)) {
+    // A small crowd (a POMDP's twenty pedestrians): one scan in leaf order beats the descent.
+    // Only exact distance ties could be ordered differently from the descent.
+    scan(position, self, range_sq, static_cast<std::size_t>(max_neighbors), 0, items_.size(), out);
+    return;
+  }
   query_node(position, self, range_sq, static_cast<std::size_t>(max_neighbors), 0, out);
+}
+
+void AgentKdTree::scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
+                       std::size_t begin, std::size_t end, NeighborList& out) const {
+  auto& entries = out.entries;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Item& item = items_[i];
+    if (item.index == self) continue;
+    const double dist_sq = abs_sq(position - item.position);
+    if (!(dist_sq < range_sq)) continue;
+    // Insertion into the sorted list; once it is full, the range shrinks to its last entry.
+    if (entries.size() < max_neighbors) entries.push_back({dist_sq, item.index});
+    std::size_t k = entries.size() - 1;
+    while (k != 0 && dist_sq < entries[k - 1].dist_sq) {
+      entries[k] = entries[k - 1];
+      --k;
+    }
+    entries[k] = {dist_sq, item.index};
+    if (entries.size() == max_neighbors) range_sq = entries.back().dist_sq;
+  }
 }
 
 void AgentKdTree::query_node(const Vec2& position, int self, double& range_sq,
@@ -74,25 +100,9 @@ void AgentKdTree::query_node(const Vec2& position, int self, double& range_sq,
                              NeighborList& out) const {
   const Node& nd = nodes_[node];
   if (nd.end - nd.begin <= static_cast<std::size_t>(kMaxLeafSize)) {
-    auto& entries = out.entries;
-    for (std::size_t i = nd.begin; i < nd.end; ++i) {
-      const Item& item = items_[i];
-      if (item.index == self) continue;
-      const double dist_sq = abs_sq(position - item.position);
-      if (!(dist_sq < range_sq)) continue;
-      // Insertion into the sorted list; once it is full, the range shrinks to its last entry.
-      if (entries.size() < max_neighbors) entries.push_back({dist_sq, item.index});
-      std::size_t k = entries.size() - 1;
-      while (k != 0 && dist_sq < entries[k - 1].dist_sq) {
-        entries[k] = entries[k - 1];
-        --k;
-      }
-      entries[k] = {dist_sq, item.index};
-      if (entries.size() == max_neighbors) range_sq = entries.back().dist_sq;
-    }
+    scan(position, self, range_sq, max_neighbors, nd.begin, nd.end, out);
     return;
-  }
-  const auto box_dist_sq = [&position](const Node& b) {
+  }  const auto box_dist_sq = [&position](const Node& b) {
     return sqr(std::max(0.0, b.min_x - position.x())) + sqr(std::max(0.0, position.x() - b.max_x)) +
            sqr(std::max(0.0, b.min_y - position.y())) + sqr(std::max(0.0, position.y() - b.max_y));
   };

@@ -57,6 +57,8 @@ class AgentKdTree {
   };
 
   void build_node(std::size_t begin, std::size_t end, std::size_t node);
+  void scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
+            std::size_t begin, std::size_t end, NeighborList& out) const;
   void query_node(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
                   std::size_t node, NeighborList& out) const;
 

@@ -65,6 +65,30 @@ bool solve_patience_objective(std::span<const Line> lines, double max_speed,
   const double weight_out = 1.0 + 1.0 / patience;  // |v|^2 coefficient outside |v| = s.
   Best best(pref_velocity, patience);
 
+  if (patience >= 1.0) {
+    // Full patience (most agents, most of the time): the inner piece |v| <= s is linear,
+    // -2 v.v_pref + const, minimised by the direction LP inside the disc of radius s; the outer
+    // piece is 2|v - v_pref/2|^2 + const, minimised by the closest-point LP, and only counts
+    // when that point lies outside |v| = s (otherwise the inner piece's circle covers it).
+    // Both in expected O(m) instead of the O(m^2) enumeration below.
+    Vec2 inner;
+    if (solve_lp2(lines, std::min(s, max_speed), pref_unit, true, inner) == lines.size()) {
+      best.offer(inner);
+    }
+    if (s < max_speed) {
+      Vec2 outer;
+      if (solve_lp2(lines, max_speed, pref_velocity * (1.0 / weight_out), false, outer) ==
+              lines.size() &&
+          abs_sq(outer) >= sqr(s)) {
+        best.offer(outer);
+      }
+    }
+    if (best.found()) {
+      result = best.best();
+      return true;
+    }
+  }
+
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const Line& line = lines[i];
     // Feasible segment [t_left, t_right] of line i: inside the disc and every other half-plane.

@@ -5,8 +5,11 @@ add_library(porca_planners STATIC
   path/hybrid_astar.cpp
   dynamic_hybrid_astar.cpp
   planner_params.cpp
+  pomdp/belief.cpp
+  pomdp/driving_pomdp.cpp
+  pomdp/pomdp_planner.cpp
   reactive.cpp
   registry.cpp
   trial_setup.cpp)
 target_include_directories(porca_planners PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(porca_planners PUBLIC porca_sim PRIVATE porca_flags)
+target_link_libraries(porca_planners PUBLIC porca_sim OpenMP::OpenMP_CXX PRIVATE porca_flags)

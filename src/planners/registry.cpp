@@ -5,10 +5,30 @@
 #include "planners/const_speed.h"
 #include "planners/dynamic_hybrid_astar.h"
 #include "planners/reactive.h"
+#include "planners/pomdp/pomdp_planner.h"
+#include "models/model_registry.h"
 #include "planners/trial_setup.h"
 #include "sim/input_error.h"
 
 namespace porca::planners {
+
+namespace {
+const std::vector<ParamInfo> kPomdpParams = {
+    {"scenarios", "K, [1, 100000]; default 50"},
+    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 60"},
+    {"time_per_move", "s, [0, 60]: wall-clock budget when trials = 0; default 0.3"},
+    {"max_depth", "D, [1, 500]; default 90"},
+    {"rollout_depth", "default-policy steps at a new node, [0, 500]; default 8"},
+    {"xi", "(0, 1]; default 0.95"},
+    {"lambda", "[0, 100]; default 0"},
+    {"threads", "OpenMP threads inside a search, [1, 64]; default 1"},
+    {"max_pedestrians", "[0, 100]; default 20"},
+    {"range", "m, (0, 100]; default 10"},
+    {"pedestrian_noise", "m, [0, 5]; default 0.1"},
+    {"observation_cell", "m, (0, 10]; default 1"},
+    {"belief_sigma", "m/s, (0, 10]; default 0.5"},
+};
+}  // namespace
 
 const std::vector<PlannerInfo>& planner_infos() {
   static const std::vector<PlannerInfo> infos = {
@@ -29,6 +49,12 @@ const std::vector<PlannerInfo>& planner_infos() {
         {"max_expansions", "[1, 1e7]; default 3000"},
         {"speed_change_penalty", "s, [0, 10]; default 0.1"},
         {"lateral_penalty", "s/(s m), [0, 10]; default 0.5"}}},
+      {"pomdp-pref-vel",
+       "DESPOT on the intention POMDP with Pref-Vel pedestrians inside (intentions only)",
+       kPomdpParams},
+      {"pomdp-porca",
+       "DESPOT on the intention POMDP with PORCA pedestrians inside (the paper's planner)",
+       kPomdpParams},
   };
   return infos;
 }
@@ -93,6 +119,30 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
         params.number(name, "speed_change_penalty", p.speed_change_penalty, 0.0, 10.0);
     p.lateral_penalty = params.number(name, "lateral_penalty", p.lateral_penalty, 0.0, 10.0);
     return std::make_unique<DynamicHybridAStar>(context.scenario(), p);
+  }
+  if (name == "pomdp-porca" || name == "pomdp-pref-vel") {
+    DespotParams d;
+    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 50, 1, 100000));
+    d.max_trials = params.integer(name, "trials", 60, 0, 10000000);
+    d.time_per_move = params.number(name, "time_per_move", 0.3, 0.0, 60.0);
+    d.max_depth = static_cast<int>(params.integer(name, "max_depth", 90, 1, 500));
+    d.rollout_depth = static_cast<int>(params.integer(name, "rollout_depth", 8, 0, 500));
+    d.xi = params.number(name, "xi", 0.95, 1e-9, 1.0);
+    d.lambda = params.number(name, "lambda", 0.0, 0.0, 100.0);
+    d.threads = static_cast<int>(params.integer(name, "threads", 1, 1, 64));
+    if (d.max_trials == 0 && d.time_per_move <= 0.0) {
+      throw InputError("--param " + name + ".time_per_move: must be > 0 when " + name + ".trials=0");
+    }
+    DrivingPomdpParams p;
+    p.max_pedestrians = static_cast<int>(params.integer(name, "max_pedestrians", p.max_pedestrians, 0, 100));
+    p.range = params.number(name, "range", p.range, 1e-3, 100.0);
+    p.pedestrian_noise = params.number(name, "pedestrian_noise", p.pedestrian_noise, 0.0, 5.0);
+    p.observation_cell = params.number(name, "observation_cell", p.observation_cell, 1e-3, 10.0);
+    BeliefParams b;
+    b.sigma = params.number(name, "belief_sigma", b.sigma, 1e-3, 10.0);
+    const auto& sc = context.scenario();
+    auto model = models::make_motion_model(name == "pomdp-porca" ? "porca" : "pref-vel", sc.crowd.params);
+    return std::make_unique<PomdpPlanner>(name, sc, std::move(model), d, p, b);
   }
   std::string names;
   for (const auto& p : planner_names()) names += (names.empty() ? "" : ", ") + p;

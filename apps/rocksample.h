@@ -1,0 +1,61 @@
+// RockSample(n, k) (Smith and Simmons, UAI 2004): the standard POMDP on which DESPOT's published
+// results are reported; used by `porca despot-bench` to validate our solver through the same
+// generic Model interface as the driving POMDP. Not part of the planners.
+//
+// An n x n grid, k rocks at fixed places, each good or bad (hidden, 1/2 each). Actions: N, E, S,
+// W, SAMPLE, CHECK_1..CHECK_k. Rewards: +10 for moving east off the grid (terminal), +10 for
+// sampling a good rock (it turns bad), -10 for a bad one, -100 for sampling where there is no
+// rock or moving off the grid elsewhere. CHECK_i observes rock i's quality correctly with
+// probability (1 + 2^(-d/d0)) / 2, d its distance, d0 = 20. Discount 0.95.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "planners/pomdp/despot.h"
+#include "sim/rng.h"
+
+namespace porca::cli {
+
+class RockSample {
+ public:
+  struct State {
+    int x = 0, y = 0;
+    std::uint32_t good = 0;  ///< Bit i: rock i is good.
+  };
+  struct Scratch {};
+
+  RockSample(int size, int rocks);
+
+  int size() const { return size_; }
+  int rocks() const { return static_cast<int>(rocks_.size()); }
+  int num_actions() const { return 5 + rocks(); }
+  double discount() const { return 0.95; }
+  State start() const { return {0, size_ / 2, 0}; }
+  double check_efficiency(const State& s, int rock) const {
+    const double d = std::hypot(s.x - rocks_[static_cast<std::size_t>(rock)][0],
+                                s.y - rocks_[static_cast<std::size_t>(rock)][1]);
+    return 0.5 * (1.0 + std::pow(2.0, -d / 20.0));
+  }
+  int rock_at(int x, int y) const {
+    for (std::size_t i = 0; i < rocks_.size(); ++i) {
+      if (rocks_[i][0] == x && rocks_[i][1] == y) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  planners::StepOutcome step(State& s, std::uint64_t random, int action, Scratch&) const;
+  /// Every reward collected as early as its distance allows: good rocks and the exit.
+  double upper_bound(const State& s) const;
+  double leaf_value(const State&) const { return 0.0; }
+  /// Moves east (the blind policy), which always reaches the exit.
+  int default_action(const State&) const { return 1; }
+
+ private:
+  int size_;
+  std::vector<std::array<int, 2>> rocks_;
+};
+
+}  // namespace porca::cli

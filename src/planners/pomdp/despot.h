@@ -1,0 +1,371 @@
+// DESPOT: Determinized Sparse Partially Observable Tree (Somani, Ye, Hsu, Lee, NIPS 2013; Ye,
+// Somani, Hsu, Lee, JAIR 2017), an anytime online POMDP solver. ALGORITHMS.md §4.
+//
+// K scenarios: K particles sampled from the belief, each with its own random stream indexed by
+// depth (stream(k, d) = derive_seed(search seed, k, d)), so that the model's step is a
+// deterministic function of (state, stream value, action). The tree alternates belief nodes
+// (the particles that reach them) and action nodes whose children are keyed by observation.
+// Values are RWDU values (the papers' eq. 3): sum over a node's particles of weight x
+// discount^depth x return, less lambda per belief node in the policy.
+//
+//  - Lower bound l0(b): the default policy rolled out from each particle for up to
+//    `rollout_depth` steps (then the model's leaf value). Upper bound u0(b): the model's
+//    optimistic value of each particle.
+//  - Trial: from the root, take the action with the largest upper bound, then the child with the
+//    largest weighted excess uncertainty WEU(b') = (u(b') - l(b')) - xi * w(b') * (u(root) -
+//    l(root)); stop at depth D or when WEU <= 0; expand leaves on the way; back up.
+//  - Backups are monotone: a lower bound never falls, an upper bound never rises.
+//  - Blockers (the regularisation's pruning): a belief node whose upper bound exceeds its
+//    default-policy value by no more than lambda cannot gain from a subtree that costs lambda per
+//    node: it is closed (u = l = l0) and never expanded again.
+//  - The root action is the one with the largest lower bound.
+//
+// A Model provides: `State` (copyable), `Scratch` (per-thread memory), num_actions(), discount(),
+// step(State&, uint64_t random, int action, Scratch&) -> StepOutcome, upper_bound(const State&),
+// leaf_value(const State&) (value after a truncated rollout), default_action(const State&).
+//
+// All search state lives in a Despot object (one per search, or reused): no globals, no statics.
+// threads > 1 steps the particles of an expansion and runs their rollouts in parallel (OpenMP);
+// results are combined in particle order, so a trial-budgeted search gives the same tree and
+// action at any thread count.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+#include "sim/rng.h"
+
+namespace porca::planners {
+
+struct StepOutcome {
+  double reward = 0.0;
+  std::uint64_t observation = 0;
+  bool terminal = false;
+};
+
+struct DespotParams {
+  int scenarios = 500;             ///< K, >= 1: particles (scenarios) per search.
+  int max_depth = 90;              ///< D, >= 1: tree depth limit.
+  double xi = 0.95;                ///< (0, 1]: target gap fraction for WEU.
+  double lambda = 0.0;             ///< >= 0: regularisation per belief node.
+  long long max_trials = 0;        ///< > 0: a fixed number of trials (deterministic).
+  double time_per_move = 1.0;      ///< s: the wall-clock budget when max_trials == 0.
+  int rollout_depth = 90;          ///< Steps of a default-policy rollout, >= 0.
+  int threads = 1;                 ///< OpenMP threads inside one search.
+};
+
+struct DespotStats {
+  long long trials = 0;
+  long long nodes = 0;  ///< Belief nodes in the tree.
+  int max_depth = 0;
+  double lower = 0.0;   ///< Root bounds (values per unit weight).
+  double upper = 0.0;
+  double ms = 0.0;
+  int action = -1;
+};
+
+template <class Model>
+class Despot {
+ public:
+  using State = typename Model::State;
+  using Scratch = typename Model::Scratch;
+
+  Despot(const Model& model, const DespotParams& params) : model_(model), params_(params) {}
+
+  /// Chooses an action for the belief represented by `particles` (equal weights).
+  int search(const std::vector<State>& particles, std::uint64_t seed, DespotStats* stats = nullptr) {
+    const auto t0 = std::chrono::steady_clock::now();
+    seed_ = seed;
+    reset(particles);
+    long long trials = 0;
+    const double budget = params_.time_per_move;
+    while (true) {
+      if (params_.max_trials > 0 && trials >= params_.max_trials) break;
+      if (params_.max_trials <= 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= budget) {
+        break;
+      }
+      const VNode& root = vnodes_[0];
+      if (root.upper - root.lower <= 1e-9 * (1.0 + std::fabs(root.lower))) break;
+      trial();
+      ++trials;
+    }
+    int best = -1;
+    double best_lower = -std::numeric_limits<double>::infinity();
+    for (const int q : vnodes_[0].children) {
+      if (qnodes_[static_cast<std::size_t>(q)].lower > best_lower) {
+        best_lower = qnodes_[static_cast<std::size_t>(q)].lower;
+        best = qnodes_[static_cast<std::size_t>(q)].action;
+      }
+    }
+    if (best < 0) {  // an empty tree (a zero budget): the default policy
+      best = model_.default_action(states_[static_cast<std::size_t>(vnodes_[0].particles[0])]);
+    }
+    if (stats) {
+      stats->trials = trials;
+      stats->nodes = static_cast<long long>(vnodes_.size());
+      stats->max_depth = max_depth_seen_;
+      stats->lower = vnodes_[0].lower / vnodes_[0].weight;
+      stats->upper = vnodes_[0].upper / vnodes_[0].weight;
+      stats->action = best;
+      stats->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return best;
+  }
+
+  /// For tests: every belief node's bounds, checked after the search.
+  bool bounds_ordered(double tolerance) const {
+    for (const auto& v : vnodes_) {
+      if (v.lower > v.upper + tolerance) return false;
+    }
+    for (const auto& q : qnodes_) {
+      if (q.lower > q.upper + tolerance) return false;
+    }
+    return true;
+  }
+  /// For tests: called after every backup with (lower, upper) of every node on the path.
+  std::function<void(double, double)> on_backup;
+
+ private:
+  struct VNode {
+    std::vector<int> particles;  ///< Indices into states_.
+    double weight = 0.0;
+    int depth = 0;
+    int parent = -1;             ///< QNode index.
+    std::vector<int> children;   ///< QNode indices, one per action, once expanded.
+    double lower = 0.0, upper = 0.0, default_lower = 0.0;
+    bool terminal = false;       ///< All particles terminal, or closed as a blocker.
+  };
+  struct QNode {
+    int action = 0;
+    int parent = 0;
+    double reward = 0.0;  ///< rho(b, a): sum of weight x gamma^depth x reward, less lambda.
+    std::vector<int> children;  ///< VNode indices.
+    double lower = 0.0, upper = 0.0;
+  };
+
+  std::uint64_t stream(int particle_scenario, int depth) const {
+    return derive_seed(derive_seed(seed_, static_cast<std::uint64_t>(particle_scenario)),
+                       static_cast<std::uint64_t>(depth));
+  }
+
+  Scratch& scratch(int thread) { return scratch_[static_cast<std::size_t>(thread)]; }
+
+  void reset(const std::vector<State>& particles) {
+    const int threads = std::max(1, params_.threads);
+    if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(static_cast<std::size_t>(threads));
+    vnodes_.clear();
+    qnodes_.clear();
+    states_.clear();
+    scenario_of_.clear();
+    weight_of_.clear();
+    max_depth_seen_ = 0;
+    const double w = 1.0 / static_cast<double>(particles.size());
+    VNode root;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      states_.push_back(particles[i]);
+      scenario_of_.push_back(static_cast<int>(i));
+      weight_of_.push_back(w);
+      root.particles.push_back(static_cast<int>(i));
+    }
+    root.weight = 1.0;
+    vnodes_.push_back(std::move(root));
+    init_bounds(0);
+  }
+
+  /// l0 and u0 of a new belief node from its particles (rollouts in parallel).
+  void init_bounds(int v) {
+    VNode& node = vnodes_[static_cast<std::size_t>(v)];
+    if (node.terminal) {  // nothing follows a terminal step
+      node.default_lower = node.lower = node.upper = 0.0;
+      return;
+    }
+    const std::size_t n = node.particles.size();
+    rollout_value_.assign(n, 0.0);
+    upper_value_.assign(n, 0.0);
+    const double gd = std::pow(model_.discount(), node.depth);
+    const int remaining = std::max(0, std::min(params_.rollout_depth, params_.max_depth - node.depth));
+    const std::vector<int>& parts = node.particles;
+    const int depth = node.depth;
+    const bool at_limit = node.depth >= params_.max_depth;
+#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+      const int p = parts[i];
+      State s = states_[static_cast<std::size_t>(p)];
+      Scratch& sc = scratch(omp_get_thread_num());
+      double value = 0.0, discount = 1.0;
+      bool terminal = false;
+      for (int t = 0; t < remaining && !terminal; ++t) {
+        const int a = model_.default_action(s);
+        const StepOutcome o = model_.step(s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
+        value += discount * o.reward;
+        discount *= model_.discount();
+        terminal = o.terminal;
+      }
+      if (!terminal) value += discount * model_.leaf_value(s);
+      const double w = weight_of_[static_cast<std::size_t>(p)];
+      rollout_value_[i] = w * gd * value;
+      upper_value_[i] = w * gd * model_.upper_bound(states_[static_cast<std::size_t>(p)]);
+    }
+    double lower = 0.0, upper = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      lower += rollout_value_[i];
+      upper += upper_value_[i];
+    }
+    node.default_lower = lower;
+    node.lower = lower;
+    node.upper = at_limit || node.terminal ? lower : std::max(upper, lower);
+  }
+
+  void expand(int v) {
+    const int depth = vnodes_[static_cast<std::size_t>(v)].depth;
+    const std::vector<int> parts = vnodes_[static_cast<std::size_t>(v)].particles;
+    const double gd = std::pow(model_.discount(), depth);
+    const std::size_t n = parts.size();
+    const int actions = model_.num_actions();
+    for (int a = 0; a < actions; ++a) {
+      // Step every particle (in parallel), then group by observation in particle order.
+      next_states_.resize(n);
+      outcomes_.resize(n);
+#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
+      for (std::size_t i = 0; i < n; ++i) {
+        const int p = parts[i];
+        next_states_[i] = states_[static_cast<std::size_t>(p)];
+        outcomes_[i] = model_.step(next_states_[i], stream(scenario_of_[static_cast<std::size_t>(p)], depth), a,
+                                   scratch(omp_get_thread_num()));
+      }
+      QNode q;
+      q.action = a;
+      q.parent = v;
+      const int qi = static_cast<int>(qnodes_.size());
+      std::unordered_map<std::uint64_t, int> by_obs;
+      std::vector<int> order;  // new VNodes in creation order
+      for (std::size_t i = 0; i < n; ++i) {
+        const int p = parts[i];
+        const double w = weight_of_[static_cast<std::size_t>(p)];
+        q.reward += w * gd * outcomes_[i].reward;
+        const int sp = static_cast<int>(states_.size());
+        states_.push_back(next_states_[i]);
+        scenario_of_.push_back(scenario_of_[static_cast<std::size_t>(p)]);
+        weight_of_.push_back(w);
+        // Terminal particles go to their own child: nothing follows them.
+        const std::uint64_t key = outcomes_[i].terminal ? ~static_cast<std::uint64_t>(i) : outcomes_[i].observation;
+        auto it = by_obs.find(key);
+        if (it == by_obs.end()) {
+          VNode child;
+          child.depth = depth + 1;
+          child.parent = qi;
+          child.terminal = outcomes_[i].terminal;
+          it = by_obs.emplace(key, static_cast<int>(vnodes_.size())).first;
+          vnodes_.push_back(std::move(child));
+          order.push_back(it->second);
+        }
+        VNode& c = vnodes_[static_cast<std::size_t>(it->second)];
+        c.particles.push_back(sp);
+        c.weight += w;
+      }
+      q.reward -= params_.lambda;
+      q.children = order;
+      qnodes_.push_back(std::move(q));
+      vnodes_[static_cast<std::size_t>(v)].children.push_back(qi);
+      double lower = qnodes_[static_cast<std::size_t>(qi)].reward, upper = lower;
+      for (const int c : order) {
+        init_bounds(c);
+        lower += vnodes_[static_cast<std::size_t>(c)].lower;
+        upper += vnodes_[static_cast<std::size_t>(c)].upper;
+        max_depth_seen_ = std::max(max_depth_seen_, vnodes_[static_cast<std::size_t>(c)].depth);
+      }
+      qnodes_[static_cast<std::size_t>(qi)].lower = lower;
+      qnodes_[static_cast<std::size_t>(qi)].upper = upper;
+    }
+  }
+
+  double weu(int v) const {
+    const VNode& b = vnodes_[static_cast<std::size_t>(v)];
+    const VNode& root = vnodes_[0];
+    return (b.upper - b.lower) - params_.xi * b.weight * (root.upper - root.lower);
+  }
+
+  void trial() {
+    int v = 0;
+    std::vector<int> path{0};
+    while (true) {
+      VNode& node = vnodes_[static_cast<std::size_t>(v)];
+      if (node.terminal || node.depth >= params_.max_depth) break;
+      if (node.children.empty()) expand(v);
+      // The action with the largest upper bound.
+      int best_q = -1;
+      double best_u = -std::numeric_limits<double>::infinity();
+      for (const int q : vnodes_[static_cast<std::size_t>(v)].children) {
+        if (qnodes_[static_cast<std::size_t>(q)].upper > best_u) {
+          best_u = qnodes_[static_cast<std::size_t>(q)].upper;
+          best_q = q;
+        }
+      }
+      int next = -1;
+      double best_weu = 0.0;
+      for (const int c : qnodes_[static_cast<std::size_t>(best_q)].children) {
+        const double e = weu(c);
+        if (e > best_weu) {
+          best_weu = e;
+          next = c;
+        }
+      }
+      if (next < 0) break;
+      v = next;
+      path.push_back(v);
+    }
+    for (auto it = path.rbegin(); it != path.rend(); ++it) backup(*it);
+  }
+
+  void backup(int v) {
+    VNode& node = vnodes_[static_cast<std::size_t>(v)];
+    if (!node.children.empty()) {
+      double lower = node.default_lower, upper = -std::numeric_limits<double>::infinity();
+      for (const int qi : node.children) {
+        QNode& q = qnodes_[static_cast<std::size_t>(qi)];
+        double ql = q.reward, qu = q.reward;
+        for (const int c : q.children) {
+          ql += vnodes_[static_cast<std::size_t>(c)].lower;
+          qu += vnodes_[static_cast<std::size_t>(c)].upper;
+        }
+        q.lower = std::max(q.lower, ql);
+        q.upper = std::max(std::min(q.upper, qu), q.lower);
+        lower = std::max(lower, q.lower);
+        upper = std::max(upper, q.upper);
+      }
+      node.lower = std::max(node.lower, lower);
+      node.upper = std::max(std::min(node.upper, upper), node.lower);
+      // A blocker: its subtree cannot pay for the regularisation.
+      if (params_.lambda > 0 && node.upper - node.default_lower <= params_.lambda && v != 0) {
+        node.lower = node.upper = std::max(node.lower, node.default_lower);
+        node.terminal = true;
+      }
+    }
+    if (on_backup) on_backup(node.lower, node.upper);
+  }
+
+  const Model& model_;
+  DespotParams params_;
+  std::uint64_t seed_ = 0;
+  std::vector<VNode> vnodes_;
+  std::vector<QNode> qnodes_;
+  std::vector<State> states_;
+  std::vector<int> scenario_of_;
+  std::vector<double> weight_of_;
+  std::vector<Scratch> scratch_;
+  std::vector<State> next_states_;
+  std::vector<StepOutcome> outcomes_;
+  std::vector<double> rollout_value_, upper_value_;
+  int max_depth_seen_ = 0;
+};
+
+}  // namespace porca::planners

@@ -1,0 +1,160 @@
+#include "planners/pomdp/driving_pomdp.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/preferred_velocity.h"
+#include "models/vehicle_footprint.h"
+
+namespace porca::planners {
+
+DrivingPomdp::DrivingPomdp(const sim::Scenario& scenario, const models::MotionModel& model,
+                           const sim::Path& path, const DrivingPomdpParams& params)
+    : scenario_(scenario), model_(model), path_(path), params_(params),
+      dv_(scenario.vehicle.acceleration * scenario.simulation.planner_period) {
+  // The episode ends where the vehicle counts as arrived: the goal tolerance short of the end.
+  goal_arc_ = std::max(0.0, path.length() - scenario.vehicle.goal_tolerance);
+}
+
+sim::Pose DrivingPomdp::vehicle_pose(double arc) const {
+  const sim::Vec2 t = path_.tangent_at(arc);
+  return {path_.point_at(arc), std::atan2(t.y(), t.x())};
+}
+
+double DrivingPomdp::reward(double speed, int action, bool collided, bool goal) const {
+  const double vmax = scenario_.vehicle.max_speed;
+  if (collided) return params_.collision_reward * (speed * speed + 0.5);
+  if (goal) return 0.0;
+  return (speed - vmax) / vmax + (action != 1 ? params_.action_penalty : 0.0);
+}
+
+bool DrivingPomdp::collides(const State& s) const {
+  const sim::Pose pose = vehicle_pose(s.arc);
+  models::VehicleAgent va;
+  va.position = pose.position;
+  va.heading = pose.heading;
+  va.length = scenario_.vehicle.length;
+  va.width = scenario_.vehicle.width;
+  for (const auto& p : s.pedestrians) {
+    if (models::distance_to_footprint(va, p.position) < p.radius) return true;
+  }
+  return false;
+}
+
+bool DrivingPomdp::at_goal(const State& s) const { return s.arc >= goal_arc_; }
+
+StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
+  Rng rng(random);
+  const auto& veh = scenario_.vehicle;
+  const double period = scenario_.simulation.planner_period;
+  double speed = s.speed;
+  if (action != 1) {
+    speed += (action == 0 ? dv_ : -dv_);
+    if (veh.control_noise > 0) speed += rng.normal(0.0, veh.control_noise);
+    speed = std::clamp(speed, 0.0, veh.max_speed);
+  }
+  // Pedestrians react to the vehicle as it moves now.
+  const sim::Pose pose = vehicle_pose(s.arc);
+  models::VehicleAgent va;
+  va.position = pose.position;
+  va.heading = pose.heading;
+  va.velocity = speed * sim::Vec2(std::cos(pose.heading), std::sin(pose.heading));
+  va.length = veh.length;
+  va.width = veh.width;
+  const std::size_t n = s.pedestrians.size();
+  scratch.agents.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pedestrian& p = s.pedestrians[i];
+    models::Agent& a = scratch.agents[i];
+    a.position = p.position;
+    a.velocity = p.velocity;
+    a.radius = p.radius;
+    a.max_speed = 1.5;
+    a.patience = p.patience;
+    a.pref_velocity = p.intention < static_cast<int>(scenario_.goals.size())
+                          ? models::preferred_velocity_toward(
+                                p.position, scenario_.goals[static_cast<std::size_t>(p.intention)],
+                                params_.pref_speed, period)
+                          : sim::Vec2::Zero();
+  }
+  scratch.updates.resize(n);
+  if (n > 0) {
+    models::CrowdView view{scratch.agents, scenario_.obstacle_set.get(), {&va, 1}};
+    model_.compute(view, period, scratch.updates, scratch.workspace);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Pedestrian& p = s.pedestrians[i];
+    p.velocity = scratch.updates[i].velocity;
+    p.patience = scratch.updates[i].patience;
+    p.position += p.velocity * period;
+    if (params_.pedestrian_noise > 0) {
+      // Walkers are less predictable than people standing still.
+      const double sigma = params_.pedestrian_noise *
+                           std::max(0.2, std::min(1.0, p.velocity.norm() / params_.pref_speed));
+      p.position += sim::Vec2(rng.normal(0.0, sigma), rng.normal(0.0, sigma));
+    }
+  }
+  s.speed = speed;
+  s.arc += speed * period;
+
+  StepOutcome out;
+  const bool hit = speed > scenario_.simulation.collision_speed && collides(s);
+  const bool goal = !hit && at_goal(s);
+  out.reward = reward(speed, action, hit, goal);
+  out.terminal = hit || goal;
+  // Observation hash.
+  std::uint64_t h = mix64(static_cast<std::uint64_t>(std::llround(s.arc / 0.5)));
+  h = derive_seed(h, static_cast<std::uint64_t>(std::llround(speed / dv_)));
+  for (const auto& p : s.pedestrians) {
+    h = derive_seed(h, static_cast<std::uint64_t>(std::llround(p.position.x() / params_.observation_cell)));
+    h = derive_seed(h, static_cast<std::uint64_t>(std::llround(p.position.y() / params_.observation_cell)));
+  }
+  out.observation = h;
+  return out;
+}
+
+double DrivingPomdp::upper_bound(const State& s) const {
+  // No collision, accelerate as soon as possible: no action sequence does better.
+  const double vmax = scenario_.vehicle.max_speed;
+  const double period = scenario_.simulation.planner_period;
+  double v = s.speed, arc = s.arc, value = 0.0, discount = 1.0;
+  for (int t = 0; t < 400 && arc < goal_arc_; ++t) {
+    double r = 0.0;
+    if (v < vmax - 1e-12) {
+      v = std::min(vmax, v + dv_);
+      r = (v - vmax) / vmax + params_.action_penalty;
+    }
+    arc += v * period;
+    value += discount * r;
+    discount *= params_.discount;
+  }
+  return value;
+}
+
+double DrivingPomdp::leaf_value(const State& s) const {
+  // After a truncated rollout: keep the current speed to the goal without incident.
+  const double vmax = scenario_.vehicle.max_speed;
+  const double r = (s.speed - vmax) / vmax;
+  if (r == 0.0) return 0.0;
+  const double period = scenario_.simulation.planner_period;
+  const double steps = s.speed > 1e-9 ? std::ceil((goal_arc_ - s.arc) / (s.speed * period)) : 1e9;
+  return r * (1.0 - std::pow(params_.discount, std::max(0.0, steps))) / (1.0 - params_.discount);
+}
+
+int DrivingPomdp::default_action(const State& s) const {
+  const sim::Pose pose = vehicle_pose(s.arc);
+  const sim::Vec2 axis(std::cos(pose.heading), std::sin(pose.heading));
+  const double half_len = 0.5 * scenario_.vehicle.length;
+  const double half_width = 0.5 * scenario_.vehicle.width;
+  for (const auto& p : s.pedestrians) {
+    const sim::Vec2 d = p.position - pose.position;
+    const double ahead = d.dot(axis) - half_len;
+    const double lateral = std::fabs(models::det(axis, d));
+    if (ahead > -half_len && ahead < params_.close_ahead && lateral < half_width + p.radius + 0.3) {
+      return 2;  // decelerate
+    }
+  }
+  return s.speed < scenario_.vehicle.max_speed - 1e-9 ? 0 : 1;
+}
+
+}  // namespace porca::planners

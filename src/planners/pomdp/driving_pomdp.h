@@ -1,0 +1,86 @@
+// The intention POMDP of the paper's §V-B (ALGORITHMS.md §3), as a DESPOT model.
+//
+// State: the vehicle's arc length along its path and speed (its pose follows from the path), and
+// for each of the n nearest pedestrians (within `range`, at most `max_pedestrians`): position,
+// velocity, patience, intention (a goal index, or "stop"), radius.
+// Actions: 0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE: +-acceleration x period, clamped to
+// [0, v_max], plus Gaussian control noise.
+// Transition: pedestrians move by the planner's motion model (Pref-Vel or PORCA) toward their
+// intention at 1.2 m/s, seeing the vehicle as a non-reactive agent, plus Gaussian position noise.
+// Reward (the paper's): collision -1000 (v^2 + 0.5) (terminal); goal 0 (terminal); otherwise
+// (v - v_max)/v_max per step and -0.1 for ACCELERATE or DECELERATE. Discount 0.95.
+// Observation: the vehicle's arc (0.5 m cells) and speed step, and each pedestrian's position in
+// `observation_cell` cells, hashed to 64 bits.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "models/motion_model.h"
+#include "planners/pomdp/despot.h"
+#include "sim/path.h"
+#include "sim/scenario.h"
+
+namespace porca::planners {
+
+struct DrivingPomdpParams {
+  int max_pedestrians = 20;       ///< n, [0, 100]: the paper's bound.
+  double range = 10.0;            ///< m: pedestrians farther from the vehicle are left out.
+  double pref_speed = 1.2;        ///< m/s: walking speed toward an intention (the paper's).
+  /// m, >= 0: std. dev. of position noise per step for a pedestrian at the preferred speed;
+  /// scaled by speed / pref_speed, but never below a fifth (people standing still shift too).
+  double pedestrian_noise = 0.1;
+  double observation_cell = 1.0;  ///< m, > 0: cells of the observation hash.
+  double collision_reward = -1000.0;  ///< x (v^2 + 0.5).
+  double action_penalty = -0.1;   ///< Per ACCELERATE or DECELERATE.
+  double discount = 0.95;
+  /// m: the default policy decelerates for a pedestrian this close ahead of the footprint.
+  double close_ahead = 3.0;
+};
+
+class DrivingPomdp {
+ public:
+  struct Pedestrian {
+    sim::Vec2 position = sim::Vec2::Zero();
+    sim::Vec2 velocity = sim::Vec2::Zero();
+    double patience = 1.0;
+    double radius = 0.3;
+    int intention = 0;  ///< A goal index; goals.size() is "stop".
+  };
+  struct State {
+    double arc = 0.0;
+    double speed = 0.0;
+    std::vector<Pedestrian> pedestrians;
+  };
+  struct Scratch {
+    models::ModelWorkspace workspace;
+    std::vector<models::Agent> agents;
+    std::vector<models::AgentUpdate> updates;
+  };
+
+  DrivingPomdp(const sim::Scenario& scenario, const models::MotionModel& model,
+               const sim::Path& path, const DrivingPomdpParams& params);
+
+  int num_actions() const { return 3; }
+  double discount() const { return params_.discount; }
+  StepOutcome step(State& s, std::uint64_t random, int action, Scratch& scratch) const;
+  double upper_bound(const State& s) const;
+  double leaf_value(const State& s) const;
+  int default_action(const State& s) const;
+
+  /// The reward of one step, for tests: speed after the step, the action, collided, at goal.
+  double reward(double speed, int action, bool collided, bool at_goal) const;
+  sim::Pose vehicle_pose(double arc) const;
+  bool collides(const State& s) const;
+  bool at_goal(const State& s) const;
+
+ private:
+  const sim::Scenario& scenario_;
+  const models::MotionModel& model_;
+  const sim::Path& path_;
+  DrivingPomdpParams params_;
+  double dv_;  ///< Speed change of one action (m/s).
+  double goal_arc_;
+};
+
+}  // namespace porca::planners

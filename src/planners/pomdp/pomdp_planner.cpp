@@ -1,0 +1,68 @@
+#include "planners/pomdp/pomdp_planner.h"
+
+#include <algorithm>
+
+namespace porca::planners {
+
+PomdpPlanner::PomdpPlanner(std::string name, const sim::Scenario& scenario,
+                           std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
+                           const DrivingPomdpParams& pomdp, const BeliefParams& belief)
+    : name_(std::move(name)), scenario_(scenario), model_(std::move(model)),
+      despot_params_(despot), pomdp_params_(pomdp), belief_(scenario.goals, belief) {}
+
+sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
+  belief_.update(obs);
+  // The n nearest pedestrians within range (ties by id, so the choice is deterministic).
+  std::vector<std::pair<double, std::size_t>> near;
+  for (std::size_t i = 0; i < obs.pedestrians.size(); ++i) {
+    const double d = (obs.pedestrians[i].position - obs.vehicle.position).norm();
+    if (d <= pomdp_params_.range) near.emplace_back(d, i);
+  }
+  std::sort(near.begin(), near.end());
+  if (near.size() > static_cast<std::size_t>(pomdp_params_.max_pedestrians)) {
+    near.resize(static_cast<std::size_t>(pomdp_params_.max_pedestrians));
+  }
+  std::vector<std::vector<double>> dist;
+  for (const auto& [d, i] : near) dist.push_back(belief_.distribution(obs.pedestrians[i].id));
+
+  // K scenarios from the factored belief.
+  particles_.resize(static_cast<std::size_t>(despot_params_.scenarios));
+  for (auto& s : particles_) {
+    s.arc = obs.path_arc;
+    s.speed = obs.speed;
+    s.pedestrians.resize(near.size());
+    for (std::size_t j = 0; j < near.size(); ++j) {
+      const auto& o = obs.pedestrians[near[j].second];
+      auto& p = s.pedestrians[j];
+      p.position = o.position;
+      p.velocity = o.velocity;
+      p.radius = o.radius;
+      p.patience = 1.0;
+      double u = rng.uniform();
+      int k = 0;
+      const auto& pr = dist[j];
+      while (k + 1 < static_cast<int>(pr.size()) && u >= pr[static_cast<std::size_t>(k)]) {
+        u -= pr[static_cast<std::size_t>(k)];
+        ++k;
+      }
+      p.intention = k;
+    }
+  }
+  const DrivingPomdp pomdp(scenario_, *model_, *obs.path, pomdp_params_);
+  Despot<DrivingPomdp> despot(pomdp, despot_params_);
+  DespotStats ds;
+  const int a = despot.search(particles_, rng.next(), &ds);
+  stats_ = {};
+  stats_.trials = ds.trials;
+  stats_.nodes = ds.nodes;
+  stats_.depth = ds.max_depth;
+  stats_.lower = ds.lower;
+  stats_.upper = ds.upper;
+  sim::Command c;
+  c.action = a == 0 ? sim::SpeedAction::kAccelerate
+             : a == 2 ? sim::SpeedAction::kDecelerate
+                      : sim::SpeedAction::kMaintain;
+  return c;
+}
+
+}  // namespace porca::planners

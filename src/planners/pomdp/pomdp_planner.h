@@ -1,0 +1,40 @@
+// POMDP-PORCA and POMDP-Pref-Vel (the paper's §V): the speed planner that keeps an intention
+// belief and solves the driving POMDP online with DESPOT every planner period, along the path
+// (steering by the path follower). The two differ only in the motion model inside the POMDP.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "models/motion_model.h"
+#include "planners/pomdp/belief.h"
+#include "planners/pomdp/despot.h"
+#include "planners/pomdp/driving_pomdp.h"
+#include "sim/planner_interface.h"
+
+namespace porca::planners {
+
+class PomdpPlanner final : public sim::Planner {
+ public:
+  /// `name`: "pomdp-porca" or "pomdp-pref-vel"; `model`: the motion model inside the POMDP.
+  PomdpPlanner(std::string name, const sim::Scenario& scenario,
+               std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
+               const DrivingPomdpParams& pomdp, const BeliefParams& belief);
+  std::string_view name() const override { return name_; }
+  sim::Command decide(const sim::Observation& obs, Rng& rng) override;
+  sim::DecisionStats last_stats() const override { return stats_; }
+
+  const IntentionBelief& belief() const { return belief_; }
+
+ private:
+  std::string name_;
+  const sim::Scenario& scenario_;
+  std::unique_ptr<models::MotionModel> model_;
+  DespotParams despot_params_;
+  DrivingPomdpParams pomdp_params_;
+  IntentionBelief belief_;
+  sim::DecisionStats stats_;
+  std::vector<DrivingPomdp::State> particles_;
+};
+
+}  // namespace porca::planners
