@@ -29,6 +29,34 @@ RockSample::RockSample(int size, int rocks) : size_(size) {
       if (rock_at(x, y) < 0 && !(x == 0 && y == size / 2)) rocks_.push_back({x, y});
     }
   }
+  solve_mdp();
+}
+
+void RockSample::solve_mdp() {
+  const std::size_t masks = std::size_t{1} << rocks_.size();
+  if (masks * static_cast<std::size_t>(size_ * size_) > (std::size_t{1} << 24)) return;
+  mdp_value_.assign(masks * static_cast<std::size_t>(size_ * size_), 0.0);
+  const double g = discount();
+  for (int iter = 0; iter < 1000; ++iter) {
+    double change = 0.0;
+    for (std::uint32_t m = 0; m < masks; ++m) {
+      for (int y = 0; y < size_; ++y) {
+        for (int x = 0; x < size_; ++x) {
+          double best = 10.0;  // east from the last column exits; elsewhere bounded below
+          if (x + 1 < size_) best = g * mdp_value_[index(x + 1, y, m)];
+          if (y + 1 < size_) best = std::max(best, g * mdp_value_[index(x, y + 1, m)]);
+          if (y > 0) best = std::max(best, g * mdp_value_[index(x, y - 1, m)]);
+          if (x > 0) best = std::max(best, g * mdp_value_[index(x - 1, y, m)]);
+          const int r = rock_at(x, y);
+          if (r >= 0 && (m & (1u << r))) best = std::max(best, 10.0 + g * mdp_value_[index(x, y, m & ~(1u << r))]);
+          double& v = mdp_value_[index(x, y, m)];
+          change = std::max(change, std::fabs(best - v));
+          v = best;
+        }
+      }
+    }
+    if (change < 1e-10) break;
+  }
 }
 
 planners::StepOutcome RockSample::step(State& s, std::uint64_t random, int action, Scratch&) const {
@@ -76,6 +104,7 @@ planners::StepOutcome RockSample::step(State& s, std::uint64_t random, int actio
 }
 
 double RockSample::upper_bound(const State& s) const {
+  if (!mdp_value_.empty()) return mdp_value_[index(s.x, s.y, s.good)];
   const double g = discount();
   double u = 10.0 * std::pow(g, size_ - 1 - s.x);
   for (std::size_t i = 0; i < rocks_.size(); ++i) {

@@ -16,5 +16,6 @@ void add_run_commands(CLI::App& app);     // run, validate, list
 void add_render_commands(CLI::App& app);  // render
 void add_path_commands(CLI::App& app);    // path
 void add_despot_bench_commands(CLI::App& app);  // despot-bench
+void add_bench_commands(CLI::App& app);  // bench, sweep, plot, check-regression
 
 }  // namespace porca::cli

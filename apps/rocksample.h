@@ -47,15 +47,22 @@ class RockSample {
   }
 
   planners::StepOutcome step(State& s, std::uint64_t random, int action, Scratch&) const;
-  /// Every reward collected as early as its distance allows: good rocks and the exit.
+  /// The fully observable (MDP) value of the state, by value iteration once at construction:
+  /// knowing the rocks can only help, so it bounds the POMDP value from above.
   double upper_bound(const State& s) const;
   double leaf_value(const State&) const { return 0.0; }
   /// Moves east (the blind policy), which always reaches the exit.
   int default_action(const State&) const { return 1; }
 
  private:
+  void solve_mdp();
+  std::size_t index(int x, int y, std::uint32_t good) const {
+    return (static_cast<std::size_t>(good) * static_cast<std::size_t>(size_) + static_cast<std::size_t>(y)) *
+               static_cast<std::size_t>(size_) + static_cast<std::size_t>(x);
+  }
   int size_;
   std::vector<std::array<int, 2>> rocks_;
+  std::vector<double> mdp_value_;  ///< Empty when the state space is too large (then a sum bound).
 };
 
 }  // namespace porca::cli

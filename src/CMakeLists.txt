@@ -1,3 +1,4 @@
 add_subdirectory(models)
 add_subdirectory(sim)
 add_subdirectory(planners)
+add_subdirectory(bench)

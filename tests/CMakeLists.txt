@@ -20,12 +20,20 @@ target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 set_property(TARGET sim_tests PROPERTY WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(planners_tests planners/hybrid_astar_test.cpp planners/baselines_test.cpp)
+add_executable(planners_tests planners/hybrid_astar_test.cpp planners/baselines_test.cpp
+  planners/despot_test.cpp)
 target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
 target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 gtest_discover_tests(planners_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(cli_tests cli/crowd_cli_test.cpp cli/run_cli_test.cpp cli/cli_test_util.cpp)
+add_executable(bench_tests bench/stats_test.cpp)
+target_link_libraries(bench_tests PRIVATE porca_bench GTest::gtest_main porca_flags)
+# GCC 12's -Wrestrict false positive on inlined std::string appends (GCC bug 105329).
+target_compile_options(bench_tests PRIVATE -Wno-restrict)
+gtest_discover_tests(bench_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(cli_tests cli/crowd_cli_test.cpp cli/run_cli_test.cpp cli/bench_cli_test.cpp
+  cli/cli_test_util.cpp)
 target_link_libraries(cli_tests PRIVATE porca_sim GTest::gtest_main porca_flags)
 target_compile_definitions(cli_tests PRIVATE
   PORCA_BIN="$<TARGET_FILE:porca>"

@@ -33,7 +33,8 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, doubl
       if (!(abs_sq(disc.center - a.position) < range_sq)) continue;
       const AgentConstraint c =
           agent_constraint(a.position, a.velocity, a.radius, disc.center, vehicle.velocity,
-                           disc.radius, params_.time_horizon, dt, responsibility);
+                           disc.radius + params_.vehicle_margin, params_.time_horizon, dt,
+                           responsibility);
       if (c.region != VoRegion::kUndefined) lines.push_back(c.line);
     }
   }

@@ -18,6 +18,11 @@ struct OrcaParams {
   /// >= 0. At most this many nearest neighbours make constraints; 10 keeps the LP small and is
   /// enough in crowds of 1 person per m^2 (the nearest ring has about 6-8 people).
   int max_neighbors = 10;
+  /// m, >= 0. Extra clearance pedestrians keep from the vehicle (added to its footprint discs):
+  /// people give a moving machine a wider berth than each other, and the vehicle changes speed
+  /// without warning, which ORCA's constant-velocity horizon does not foresee. 0 by default
+  /// (the paper's model); the shipped scenarios' crowds use 0.3 m.
+  double vehicle_margin = 0.0;
 };
 
 }  // namespace porca::models

@@ -82,6 +82,7 @@ void read_crowd_params(JsonValue v, models::PorcaParams& p) {
   p.orca.neighbor_dist = v.positive_or("neighbor_dist", p.orca.neighbor_dist, 1000.0);
   p.orca.max_neighbors =
       static_cast<int>(v.integer_or("max_neighbors", p.orca.max_neighbors, 0, 1000));
+  p.orca.vehicle_margin = v.number_or("vehicle_margin", p.orca.vehicle_margin, 0.0, 5.0);
   p.patience.threshold_ratio =
       v.number_or("patience_threshold", p.patience.threshold_ratio, 0.0, 1.0);
   p.patience.min_patience = v.number_or("patience_min", p.patience.min_patience, 0.01, 1.0);

@@ -1,0 +1,146 @@
+// porca bench / sweep / plot / check-regression through the command line.
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.h"
+
+namespace porca::testing {
+namespace {
+
+const std::string kSmall =
+    "bench --quiet --scenarios " + std::string(PORCA_SOURCE_DIR) +
+    "/scenarios/oncoming_crowd.json --planners const-speed,reactive --trials 3 --seed 9";
+
+/// The rows without timing, which differ between identical runs.
+nlohmann::json deterministic(const std::string& summary_file) {
+  auto s = nlohmann::json::parse(read_text(summary_file));
+  for (auto& r : s["rows"]) {
+    r.erase("planning_ms");
+  }
+  return s;
+}
+
+TEST(BenchCli, WritesTrialsSummaryAndManifest) {
+  TempDir dir;
+  const auto r = run_porca(kSmall + " --out " + dir.file("b"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(read_text(dir.file("b/summary.json")));
+  ASSERT_EQ(s["rows"].size(), 2u);
+  for (const auto& row : s["rows"]) {
+    for (const char* k : {"scenario", "planner", "trials", "successes", "success_rate", "collision_rate",
+                          "travel_time_s", "accel_decel"}) {
+      EXPECT_TRUE(row.contains(k)) << k;
+    }
+    EXPECT_EQ(row["success_rate"]["ci95"].size(), 2u);
+  }
+  const std::string trials = read_text(dir.file("b/trials.jsonl"));
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 6);
+  const auto m = nlohmann::json::parse(read_text(dir.file("b/manifest.json")));
+  for (const char* k : {"config", "version", "compiler", "threads", "host", "wall_time_s_this_invocation"}) {
+    EXPECT_TRUE(m.contains(k)) << k;
+  }
+  EXPECT_EQ(m["status"], "complete");
+  EXPECT_NE(read_text(dir.file("b/summary.csv")).find("oncoming_crowd,reactive,3,"), std::string::npos);
+}
+
+TEST(BenchCli, OneAndTwoThreadsGiveTheSameSummary) {
+  TempDir dir;
+  ASSERT_EQ(run_porca(kSmall + " --threads 1 --out " + dir.file("a")).status, 0);
+  ASSERT_EQ(run_porca(kSmall + " --threads 2 --out " + dir.file("b")).status, 0);
+  EXPECT_EQ(deterministic(dir.file("a/summary.json")), deterministic(dir.file("b/summary.json")));
+}
+
+TEST(BenchCli, ResumeAfterAKillGivesTheSameSummary) {
+  TempDir dir;
+  ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("full")).status, 0);
+  ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("cut")).status, 0);
+  // Simulate a kill: keep two whole lines and half of the third; drop the summary.
+  const std::string trials = read_text(dir.file("cut/trials.jsonl"));
+  std::size_t pos = 0;
+  for (int i = 0; i < 2; ++i) pos = trials.find('\n', pos) + 1;
+  {
+    std::ofstream out(dir.file("cut/trials.jsonl"), std::ios::trunc);
+    out << trials.substr(0, pos + 40);
+  }
+  std::filesystem::remove(dir.file("cut/summary.json"));
+  const auto r = run_porca(kSmall + " --resume --out " + dir.file("cut"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(deterministic(dir.file("full/summary.json")), deterministic(dir.file("cut/summary.json")));
+  const std::string again = read_text(dir.file("cut/trials.jsonl"));
+  EXPECT_EQ(std::count(again.begin(), again.end(), '\n'), 6);  // none lost, none repeated
+}
+
+TEST(BenchCli, BadInputIsOneLineExitTwoAndLeavesResultsUntouched) {
+  TempDir dir;
+  ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("b")).status, 0);
+  const std::string before = read_text(dir.file("b/summary.json"));
+  const std::string scen = std::string(PORCA_SOURCE_DIR) + "/scenarios/oncoming_crowd.json";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"bench --scenarios nowhere --trials 1 --out " + dir.file("x"), "nowhere"},
+      {"bench --scenarios " + scen + " --planners teleport --trials 1 --out " + dir.file("x"), "teleport"},
+      {"bench --scenarios " + scen + " --planners reactive --trials 0 --out " + dir.file("x"), "--trials"},
+      {kSmall + " --out " + dir.file("b"), "not empty"},
+      {"bench --quiet --scenarios " + scen + " --planners reactive --trials 5 --resume --out " + dir.file("b"),
+       "another configuration"},
+      {"bench --scenarios " + scen + " --planners reactive --trials 1 --resume --out " + dir.file("none"),
+       "nothing to resume"},
+      {"bench --scenarios " + scen + " --planners reactive --trials 1 --param reactive.d_nearr=1 --out " + dir.file("x"),
+       "reactive.d_nearr"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const auto r = run_porca(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(read_text(dir.file("b/summary.json")), before);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
+}
+
+TEST(SweepCli, RunsTheCartesianProduct) {
+  TempDir dir;
+  const auto r = run_porca("sweep --scenario " + std::string(PORCA_SOURCE_DIR) +
+                           "/scenarios/oncoming_crowd.json --planner reactive --param d_near=1,2 "
+                           "--param reactive.d_far=4,5,6 --trials 1 --out " + dir.file("s"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(read_text(dir.file("s/sweep.json")));
+  ASSERT_EQ(s["rows"].size(), 6u);
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& row : s["rows"]) {
+    seen.insert({row["params"]["reactive.d_near"].get<std::string>(), row["params"]["reactive.d_far"].get<std::string>()});
+  }
+  EXPECT_EQ(seen.size(), 6u);
+  const std::string csv = read_text(dir.file("s/sweep.csv"));
+  EXPECT_EQ(csv.rfind("reactive.d_near,reactive.d_far,scenario,planner", 0), 0u);
+}
+
+TEST(PlotCli, DrawsOneSvgPerMetric) {
+  TempDir dir;
+  ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("b")).status, 0);
+  const auto r = run_porca("plot " + dir.file("b"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* m : {"success_rate", "collision_rate", "travel_time_s", "accel_decel"}) {
+    EXPECT_NE(read_text(dir.file(std::string("b/plots/") + m + ".svg")).find("<svg"), std::string::npos) << m;
+  }
+}
+
+TEST(CheckRegressionCli, NamesTheFailingRow) {
+  TempDir dir;
+  ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("b")).status, 0);
+  const auto ok = dir.write("ok.json", R"({"rows": [{"scenario": "oncoming_crowd", "planner": "reactive",
+    "min_success_rate": 0.0, "max_collision_rate": 1.0}]})");
+  EXPECT_EQ(run_porca("check-regression " + dir.file("b/summary.json") + " " + ok).status, 0);
+  const auto bad = dir.write("bad.json", R"({"rows": [{"scenario": "oncoming_crowd", "planner": "const-speed",
+    "min_success_rate": 1.01}]})");
+  const auto r = run_porca("check-regression " + dir.file("b/summary.json") + " " + bad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("oncoming_crowd/const-speed"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace porca::testing
