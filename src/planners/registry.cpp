@@ -14,11 +14,11 @@ namespace porca::planners {
 
 namespace {
 const std::vector<ParamInfo> kPomdpParams = {
-    {"scenarios", "K, [1, 100000]; default 50"},
-    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 60"},
+    {"scenarios", "K, [1, 100000]; default 30"},
+    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 50"},
     {"time_per_move", "s, [0, 60]: wall-clock budget when trials = 0; default 0.3"},
     {"max_depth", "D, [1, 500]; default 90"},
-    {"rollout_depth", "default-policy steps at a new node, [0, 500]; default 8"},
+    {"rollout_depth", "default-policy steps at a new node, [0, 500]; default 6"},
     {"xi", "(0, 1]; default 0.95"},
     {"lambda", "[0, 100]; default 0"},
     {"threads", "OpenMP threads inside a search, [1, 64]; default 1"},
@@ -122,11 +122,11 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
   }
   if (name == "pomdp-porca" || name == "pomdp-pref-vel") {
     DespotParams d;
-    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 50, 1, 100000));
-    d.max_trials = params.integer(name, "trials", 60, 0, 10000000);
+    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 30, 1, 100000));
+    d.max_trials = params.integer(name, "trials", 50, 0, 10000000);
     d.time_per_move = params.number(name, "time_per_move", 0.3, 0.0, 60.0);
     d.max_depth = static_cast<int>(params.integer(name, "max_depth", 90, 1, 500));
-    d.rollout_depth = static_cast<int>(params.integer(name, "rollout_depth", 8, 0, 500));
+    d.rollout_depth = static_cast<int>(params.integer(name, "rollout_depth", 6, 0, 500));
     d.xi = params.number(name, "xi", 0.95, 1e-9, 1.0);
     d.lambda = params.number(name, "lambda", 0.0, 0.0, 100.0);
     d.threads = static_cast<int>(params.integer(name, "threads", 1, 1, 64));
