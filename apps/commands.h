@@ -17,5 +17,6 @@ void add_render_commands(CLI::App& app);  // render
 void add_path_commands(CLI::App& app);    // path
 void add_despot_bench_commands(CLI::App& app);  // despot-bench
 void add_bench_commands(CLI::App& app);  // bench, sweep, plot, check-regression
+void add_predict_commands(CLI::App& app);  // predict
 
 }  // namespace porca::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   porca::cli::add_path_commands(app);
   porca::cli::add_despot_bench_commands(app);
   porca::cli::add_bench_commands(app);
+  porca::cli::add_predict_commands(app);
 
   try {
     app.parse(argc, argv);

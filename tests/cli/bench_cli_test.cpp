@@ -144,3 +144,40 @@ TEST(CheckRegressionCli, NamesTheFailingRow) {
 
 }  // namespace
 }  // namespace porca::testing
+
+namespace porca::testing {
+namespace {
+
+TEST(PredictCli, WritesJsonAndCsvAndRejectsBadData) {
+  TempDir dir;
+  std::string track;
+  for (int i = 0; i < 20; ++i) track += std::to_string(10 * i) + "\t1\t" + std::to_string(0.5 * i) + "\t0\n";
+  std::filesystem::create_directories(dir.file("d"));
+  std::filesystem::create_directories(dir.file("bad"));
+  dir.write("d/a.txt", track);
+  const auto r = run_porca("predict --data " + dir.file("d") + " --out " + dir.file("o/t1.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_text(dir.file("o/t1.json")));
+  ASSERT_EQ(j["datasets"].size(), 1u);
+  for (const char* m : {"const-vel", "pref-vel", "orca", "porca"}) {
+    for (const char* k : {"success_rate", "success_ci95", "ade", "fde"}) {
+      EXPECT_TRUE(j["datasets"][0]["models"][m].contains(k)) << m << k;
+    }
+  }
+  EXPECT_NE(read_text(dir.file("o/t1.csv")).find("d,all,porca,5,"), std::string::npos);
+  dir.write("bad/a.txt", "0\t1\t0\t0\n10\t1\t1\n");
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"predict --data " + dir.file("bad") + " --out " + dir.file("x.json"), "a.txt:2"},
+           {"predict --data " + dir.file("nothing") + " --out " + dir.file("x.json"), "nothing"},
+           {"predict --data " + dir.file("d") + " --format hdf5 --out " + dir.file("x.json"), "hdf5"},
+           {"predict --data " + dir.file("d") + " --models orca,sfm --out " + dir.file("x.json"), "sfm"}}) {
+    const auto b = run_porca(args);
+    EXPECT_EQ(b.status, 2) << args;
+    EXPECT_NE(b.err.find(expect), std::string::npos) << b.err;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.json")));
+}
+
+}  // namespace
+}  // namespace porca::testing
