@@ -78,6 +78,9 @@ void list() {
   }
   for (const auto& p : planners::planner_infos()) {
     std::cout << "planner   " << p.name << "  " << p.summary << "\n";
+    for (const auto& param : p.params) {
+      std::cout << "            --param " << p.name << "." << param.name << "  " << param.description << "\n";
+    }
   }
   for (const auto m : models::motion_model_names()) {
     std::cout << "model     " << m << "  " << models::motion_model_summary(m) << "\n";

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: dependencies, the Release build (warnings are errors) and its tests, then
-# the same tests under AddressSanitizer + UndefinedBehaviorSanitizer. This is what CI runs.
+# The whole test suite: dependencies, the Release build (warnings are errors) and its tests, the
+# same tests under AddressSanitizer + UndefinedBehaviorSanitizer, then the benchmark regression
+# check (scripts/regression.sh). This is what CI runs (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -12,3 +13,5 @@ ctest --preset release
 cmake --preset asan -DPORCA_BUILD_TESTS=ON
 cmake --build --preset asan
 ctest --preset asan
+
+scripts/regression.sh
