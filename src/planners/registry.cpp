@@ -27,6 +27,7 @@ const std::vector<ParamInfo> kPomdpParams = {
     {"pedestrian_noise", "m, [0, 5]; default 0.1"},
     {"observation_cell", "m, (0, 10]; default 1"},
     {"belief_sigma", "m/s, (0, 10]; default 0.5"},
+    {"motion_model", "the model inside the POMDP: porca | orca | pref-vel | const-vel; default by planner"},
 };
 }  // namespace
 
@@ -141,7 +142,9 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     BeliefParams b;
     b.sigma = params.number(name, "belief_sigma", b.sigma, 1e-3, 10.0);
     const auto& sc = context.scenario();
-    auto model = models::make_motion_model(name == "pomdp-porca" ? "porca" : "pref-vel", sc.crowd.params);
+    const std::string model_name = params.choice(name, "motion_model", name == "pomdp-porca" ? "porca" : "pref-vel",
+                                                 {"porca", "orca", "pref-vel", "const-vel"});
+    auto model = models::make_motion_model(model_name, sc.crowd.params);
     return std::make_unique<PomdpPlanner>(name, sc, std::move(model), d, p, b);
   }
   std::string names;

@@ -104,7 +104,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"ParamOutOfRange", "", "run --scenario oncoming_crowd --planner const-speed --param const-speed.speed=7",
                "const-speed.speed"},
         BadRun{"NegativeSpeedFlag", "", "run --scenario oncoming_crowd --planner const-speed --speed -1", "--speed"},
-        BadRun{"RenderNotATrace", "", "render /dev/null -o /tmp/x.svg", "/dev/null"}));
+        BadRun{"RenderNotATrace", "", "render /dev/null -o /tmp/x.svg", "/dev/null"},
+        BadRun{"DespotNoScenarios", "", "run --scenario oncoming_crowd --planner pomdp-porca --param pomdp-porca.scenarios=0",
+               "pomdp-porca.scenarios"},
+        BadRun{"DespotNegativeBudget", "", "run --scenario oncoming_crowd --planner pomdp-porca --param pomdp-porca.time_per_move=-1",
+               "pomdp-porca.time_per_move"},
+        BadRun{"DespotUnknownModel", "", "run --scenario oncoming_crowd --planner pomdp-pref-vel --param pomdp-pref-vel.motion_model=sfm",
+               "pomdp-pref-vel.motion_model"},
+        BadRun{"DespotBenchBadProblem", "", "despot-bench --problem tiger --runs 1", "tiger"}));
 
 }  // namespace
 }  // namespace porca::testing
