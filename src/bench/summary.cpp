@@ -44,7 +44,7 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
     std::sort(g.begin(), g.end(), [](const sim::TrialResult* a, const sim::TrialResult* b) {
       return a->seed < b->seed;
     });
-    long long successes = 0, collided = 0, collided_all = 0, timeouts = 0, collisions = 0;
+    long long successes = 0, collided = 0, collided_all = 0, timeouts = 0, collisions = 0, touched = 0;
     std::vector<double> travel, accel, speed, clearance, p50, p95, pmax, trials_per;
     for (const auto* r : g) {
       collided_all += r->collided;
@@ -58,6 +58,7 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
       if (!r->reached_goal) continue;
       ++successes;
       collided += r->collided;
+      touched += r->contacts > 0;
       travel.push_back(r->travel_time_s);
       accel.push_back(static_cast<double>(r->accelerations + r->decelerations));
       speed.push_back(r->mean_speed);
@@ -74,6 +75,7 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
     row["accel_decel"] = mean(accel);
     row["mean_speed"] = mean(speed);
     row["collision_rate_all_trials"] = rate(collided_all, n);
+    row["contact_rate"] = rate(touched, successes);
     row["collisions_total"] = collisions;
     row["min_clearance_m"] = {{"mean", mean(clearance)["value"]},
                               {"min", clearance.empty() ? nlohmann::json(nullptr)
@@ -97,7 +99,7 @@ std::string summary_csv(const nlohmann::json& summary) {
       "scenario,planner,trials,successes,success_rate,success_rate_lo,success_rate_hi,"
       "collision_rate,collision_rate_lo,collision_rate_hi,travel_time_s,travel_time_s_lo,"
       "travel_time_s_hi,accel_decel,accel_decel_lo,accel_decel_hi,mean_speed,"
-      "collision_rate_all_trials,collisions_total,min_clearance_m_mean,min_clearance_m_min,"
+      "collision_rate_all_trials,contact_rate,collisions_total,min_clearance_m_mean,min_clearance_m_min,"
       "planning_ms_p50_median,planning_ms_p95_median,planning_ms_max,despot_trials_per_decision,"
       "timeouts\n";
   for (const auto& r : summary.at("rows")) {
@@ -110,6 +112,7 @@ std::string summary_csv(const nlohmann::json& summary) {
     }
     f.push_back(num(r["mean_speed"]["value"]));
     f.push_back(num(r["collision_rate_all_trials"]["value"]));
+    f.push_back(num(r["contact_rate"]["value"]));
     f.push_back(num(r["collisions_total"]));
     f.push_back(num(r["min_clearance_m"]["mean"]));
     f.push_back(num(r["min_clearance_m"]["min"]));

@@ -85,7 +85,7 @@ void begin_trace(std::string& out, const Scenario& s, const std::string& planner
 }
 
 void append_step(std::string& out, bool first, const World& w, SpeedAction action,
-                 const std::vector<int>& hits, const Path* new_path) {
+                 const std::vector<int>& hits, const std::vector<int>& contacts, const Path* new_path) {
   if (!first) out += ",\n";
   out += "{\"t\":";
   append_double(out, w.time());
@@ -129,6 +129,11 @@ void append_step(std::string& out, bool first, const World& w, SpeedAction actio
   for (std::size_t i = 0; i < hits.size(); ++i) {
     if (i) out += ',';
     out += std::to_string(hits[i]);
+  }
+  out += "],\"contacts\":[";
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(contacts[i]);
   }
   out += ']';
   if (new_path) {
@@ -174,7 +179,7 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
   if (trace) {
     trace->clear();
     begin_trace(*trace, scenario, r.planner, seed, *path);
-    append_step(*trace, true, world, SpeedAction::kMaintain, {}, nullptr);
+    append_step(*trace, true, world, SpeedAction::kMaintain, {}, {}, nullptr);
   }
 
   std::vector<double> planning_ms;
@@ -226,11 +231,12 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
                        : pure_pursuit_steering(spec, world.vehicle(), *path);
       const auto& hits = world.step(speed, steering, *path, world_rng);
       r.collisions += static_cast<int>(hits.size());
+      r.contacts += static_cast<int>(world.last_contacts().size());
       r.min_clearance_m = std::min(r.min_clearance_m, world.clearance());
       r.distance_m += speed * dt;
       if (trace) {
         append_step(*trace, false, world, sub == 0 ? cmd.action : SpeedAction::kMaintain, hits,
-                    sub == 0 ? replanned : nullptr);
+                    world.last_contacts(), sub == 0 ? replanned : nullptr);
       }
       if ((world.vehicle().pose.position - spec.goal).norm() <= spec.goal_tolerance) {
         r.reached_goal = true;
@@ -271,6 +277,7 @@ nlohmann::json TrialResult::to_json(bool with_timing) const {
   j["travel_time_s"] = travel_time_s;
   j["collisions"] = collisions;
   j["collided"] = collided;
+  j["contacts"] = contacts;
   j["accelerations"] = accelerations;
   j["decelerations"] = decelerations;
   j["min_clearance_m"] = std::isfinite(min_clearance_m) ? nlohmann::json(min_clearance_m)
@@ -300,6 +307,7 @@ TrialResult TrialResult::from_json(const nlohmann::json& j) {
   r.travel_time_s = j.at("travel_time_s").get<double>();
   r.collisions = j.at("collisions").get<int>();
   r.collided = j.at("collided").get<bool>();
+  r.contacts = j.at("contacts").get<int>();
   r.accelerations = j.at("accelerations").get<int>();
   r.decelerations = j.at("decelerations").get<int>();
   r.min_clearance_m = j.at("min_clearance_m").is_null()

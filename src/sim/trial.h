@@ -26,7 +26,8 @@ struct TrialResult {
   std::uint64_t seed = 0;
   bool reached_goal = false;
   double travel_time_s = 0.0;  ///< Time to the goal (valid when reached_goal), else the time run.
-  int collisions = 0;          ///< New vehicle-pedestrian contacts while moving.
+  int collisions = 0;          ///< New contacts while moving toward the pedestrian.
+  int contacts = 0;            ///< Every new vehicle-pedestrian contact while moving.
   bool collided = false;
   int accelerations = 0;       ///< ACCELERATE actions chosen.
   int decelerations = 0;       ///< DECELERATE actions chosen.

@@ -276,6 +276,23 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
   std::sort(new_collisions_.begin(), new_collisions_.end());
   new_collisions_.erase(std::unique(new_collisions_.begin(), new_collisions_.end()),
                         new_collisions_.end());
+  // Contacts are every new touch while moving; collisions those where the vehicle drives into
+  // the pedestrian: its velocity has a positive component toward them (from the nearest point
+  // of its footprint). A pedestrian who walks into the flank or the tail of a vehicle driving
+  // past or away is a contact, not a collision.
+  contacts_ = new_collisions_;
+  const Vec2 axis(std::cos(next.heading), std::sin(next.heading));
+  const Vec2 side(-axis.y(), axis.x());
+  std::size_t kept = 0;
+  for (const int id : new_collisions_) {
+    const Vec2 d = pedestrians_[static_cast<std::size_t>(id)].agent.position - next.position;
+    const double a = std::clamp(d.dot(axis), -0.5 * scenario_.vehicle.length, 0.5 * scenario_.vehicle.length);
+    const double b = std::clamp(d.dot(side), -0.5 * scenario_.vehicle.width, 0.5 * scenario_.vehicle.width);
+    Vec2 n = d - (a * axis + b * side);  // from the footprint's nearest point
+    if (n.squaredNorm() < 1e-12) n = d;  // centre inside the footprint
+    if (n.dot(axis) > 0.0) new_collisions_[kept++] = id;
+  }
+  new_collisions_.resize(kept);
   return new_collisions_;
 }
 

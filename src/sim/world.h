@@ -10,8 +10,9 @@
 //    pose (ours) is authoritative; Box2D gets the velocity that carries it to the next pose.
 //  - Obstacles are static chain loops (any simple polygon; one-sided, normals outward); the world
 //    bounds are a chain loop facing inward.
-//  - A contact listener records each new vehicle-pedestrian contact; it is a collision when the
-//    vehicle moves faster than simulation.collision_speed at that moment.
+//  - A contact listener records each new vehicle-pedestrian contact; while the vehicle moves faster
+//    than simulation.collision_speed it is a contact, and a collision when the vehicle moves
+//    toward the pedestrian (docs/METRICS.md).
 // The crowd model's neighbour queries use its kd-tree (models/agent_kd_tree.h), rebuilt each
 // step in O(n log n) with a per-agent query cost that does not grow with the crowd (measured by
 // `porca crowd-bench`), and which keeps the reference library's neighbour order.
@@ -55,8 +56,11 @@ class World {
 
   /// One physics step of scenario.simulation.physics_dt: pedestrians' preferred velocities
   /// (with noise from `rng`, which also draws new goals), the crowd model, the vehicle moving at `speed` with
-  /// `steering`, Box2D. Returns the ids of pedestrians newly hit (collisions) in this step.
+  /// `steering`, Box2D. Returns the ids of pedestrians newly hit (collisions) in this step:
+  /// new contacts while the vehicle moves, in which it moves toward the pedestrian.
   const std::vector<int>& step(double speed, double steering, const Path& path, Rng& rng);
+  /// Every new contact of the last step while the vehicle moved (collisions included).
+  const std::vector<int>& last_contacts() const { return contacts_; }
 
   /// The vehicle as pedestrians see it.
   models::VehicleAgent vehicle_agent() const;
@@ -79,6 +83,7 @@ class World {
   std::vector<models::Agent> agents_;  ///< Scratch: the snapshot the crowd model reads.
   models::ModelWorkspace workspace_;
   std::vector<int> new_collisions_;
+  std::vector<int> contacts_;
 };
 
 }  // namespace porca::sim

@@ -45,6 +45,20 @@ TEST(World, APedestrianWalkingIntoAStoppedVehicleIsNotACollision) {
   EXPECT_LT(r.min_clearance_m, 0.0);  // it did walk through the vehicle
 }
 
+TEST(World, APedestrianCatchingUpFromBehindIsAContactNotACollision) {
+  // Pref-Vel walks straight through the vehicle from behind, faster than it drives.
+  json j = corridor_json(json::parse(R"({
+    "model": "pref-vel", "noise": 0,
+    "pedestrians": [{"position": [-2.5, 0], "intention": 0, "pref_speed": 1.4}]})"));
+  j["goals"] = json::parse("[[20, 0]]");
+  const auto s = scenario_from(j);
+  FixedSpeed planner(0.4);
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  EXPECT_GE(r.contacts, 1);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_FALSE(r.collided);
+}
+
 TEST(World, AClearPathTakesItsLengthOverMaxSpeedPlusTheAccelerationTime) {
   const auto s = scenario_from(corridor_json(json::parse(R"({
     "noise": 0, "pedestrians": [{"position": [-3, 7], "intention": "stop"}]})")));
