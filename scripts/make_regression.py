@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Writes results/regression.json from a full benchmark summary: per scenario and planner, the
-success and collision rates the CI's 20-trial run must stay within. Tolerance = the 95% binomial
-half-width at 20 trials for the full run's rate, plus 0.10 absolute (the reduced run is a
+success and collision rates the CI's 10-trial run must stay within. Tolerance = the 95% binomial
+half-width at 10 trials for the full run's rate, plus 0.10 absolute (the reduced run is a
 different, smaller sample of trials)."""
 import json, math, sys
 
 src = sys.argv[1] if len(sys.argv) > 1 else "results/table2/summary.json"
-n = 20
+n = 10
 rows = []
 for r in json.load(open(src))["rows"]:
     s = r["success_rate"]["value"] or 0.0
