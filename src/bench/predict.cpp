@@ -46,12 +46,13 @@ std::vector<Sample> subsample(const Track& t, long long step) {
   return out;
 }
 
-/// The row of `t` at exactly `frame`, or -1.
-long long row_at(const Track& t, long long frame) {
-  const auto it = std::lower_bound(t.frames.begin(), t.frames.end(), frame);
-  if (it == t.frames.end() || *it != frame) return -1;
-  return it - t.frames.begin();
+/// The index of exactly `frame` in increasing `frames`, or -1.
+long long index_of(const std::vector<long long>& frames, long long frame) {
+  const auto it = std::lower_bound(frames.begin(), frames.end(), frame);
+  if (it == frames.end() || *it != frame) return -1;
+  return it - frames.begin();
 }
+long long row_at(const Track& t, long long frame) { return index_of(t.frames, frame); }
 
 /// Velocity at a row: the file's, or the displacement over one sample step.
 Vec2 velocity_at(const Track& t, std::size_t row, long long step, double dt) {
@@ -128,7 +129,7 @@ nlohmann::json evaluate_dataset(const Dataset& data, const PredictParams& params
       last_track = t;
       for (const auto& v : clip.vehicles) {
         if (v.parked) continue;
-        const long long r = row_at(Track{0, v.frames, {}, {}, false}, s[k].frame);
+        const long long r = index_of(v.frames, s[k].frame);
         if (r < 0 || std::fabs(v.speed[static_cast<std::size_t>(r)]) < params.moving_speed) continue;
         if (models::distance_to_footprint(vehicle_at(clip, v, static_cast<std::size_t>(r)), p) <= params.near_vehicle) {
           w.near_vehicle = true;

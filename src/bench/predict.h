@@ -37,10 +37,6 @@ struct PredictParams {
   int threads = 0;             ///< 0: every core.
 };
 
-struct WindowCount {
-  long long windows = 0;
-};
-
 /// Evaluates every model on every window of `data`; one entry of the "datasets" array.
 nlohmann::json evaluate_dataset(const Dataset& data, const PredictParams& params);
 

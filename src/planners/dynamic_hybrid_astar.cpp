@@ -45,7 +45,6 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
     steers[static_cast<std::size_t>(k)] = ns == 1 ? 0.0 : veh.max_steer * (2.0 * k / (ns - 1) - 1.0);
   }
   const int horizon_steps = std::max(1, static_cast<int>(std::lround(params_.horizon / period)));
-  const double remaining0 = path.length() - obs.path_arc;
   const auto h = [&](const Node& n) {
     const double to_goal = (veh.goal - n.pose.position).norm();
     return std::min(std::max(0.0, path.length() - n.arc), to_goal) / veh.max_speed;
@@ -125,7 +124,6 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
       }
     }
   }
-  (void)remaining0;
   sim::Command cmd;
   if (best < 0) {
     stats_.timeout = !open.empty();
