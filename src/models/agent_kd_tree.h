@@ -10,6 +10,7 @@
 // grow with the crowd.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -38,29 +39,38 @@ class AgentKdTree {
 
   /// The at most `max_neighbors` agents other than `self` strictly closer than sqrt(range_sq)
   /// to `position`, nearest first.
+  ///
+  /// `hint_range_sq` (m^2, 0 = none) is a guess at a smaller range that already holds
+  /// `max_neighbors` agents, e.g. last step's farthest neighbour plus a step's motion. The
+  /// search runs with it first and falls back to `range_sq` only when it comes back short; the
+  /// answer is the same either way (whenever the short search fills up, every agent it pruned
+  /// lies beyond its last entry, and the visit order, hence the order of ties, is unchanged),
+  /// only cheaper: the full range prunes nothing until the list is full.
   void query(const Vec2& position, int self, double range_sq, int max_neighbors,
-             NeighborList& out) const;
+             NeighborList& out, double hint_range_sq = 0.0) const;
 
   std::size_t size() const { return items_.size(); }
 
  private:
+  // Compact on purpose: a query touches a few nodes and leaves per agent and every agent queries
+  // once per step, so the tree's bytes (not its arithmetic) set the cost.
   struct Item {
-    Vec2 position;
+    double x, y;
     int index;
   };
   struct Node {
-    std::size_t begin = 0;
-    std::size_t end = 0;
-    std::size_t left = 0;
-    std::size_t right = 0;
+    std::int32_t begin = 0;
+    std::int32_t end = 0;
+    std::int32_t left = 0;
+    std::int32_t right = 0;
     double min_x = 0, max_x = 0, min_y = 0, max_y = 0;
   };
 
-  void build_node(std::size_t begin, std::size_t end, std::size_t node);
-  void scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
-            std::size_t begin, std::size_t end, NeighborList& out) const;
-  void query_node(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
-                  std::size_t node, NeighborList& out) const;
+  void build_node(std::int32_t begin, std::int32_t end, std::int32_t node);
+  void scan(double px, double py, int self, double& range_sq, std::size_t max_neighbors,
+            std::int32_t begin, std::int32_t end, NeighborList& out) const;
+  void query_node(double px, double py, int self, double& range_sq, std::size_t max_neighbors,
+                  std::int32_t node, NeighborList& out) const;
 
   std::vector<Item> items_;
   std::vector<Node> nodes_;

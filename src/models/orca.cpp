@@ -2,13 +2,17 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "models/velocity_obstacle.h"
 #include "models/vehicle_footprint.h"
 
 namespace porca::models {
 
 std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, double dt,
-                                    const AgentKdTree& tree, ThreadScratch& scratch) const {
+                                    const AgentKdTree& tree, ThreadScratch& scratch,
+                                    double& neighbor_hint_sq) const {
   const Agent& a = crowd.agents[i];
   std::vector<Line>& lines = scratch.lines;
   lines.clear();
@@ -39,7 +43,14 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, doubl
     }
   }
 
-  tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors, scratch.neighbors);
+  tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors, scratch.neighbors,
+             neighbor_hint_sq);
+  // Next step's guess: the farthest neighbour, moved apart by one step of this agent's top speed.
+  const auto& found = scratch.neighbors.entries;
+  neighbor_hint_sq =
+      found.size() == static_cast<std::size_t>(params_.max_neighbors) && !found.empty()
+          ? sqr(std::sqrt(found.back().dist_sq) + a.max_speed * dt)
+          : 0.0;
   for (const NeighborList::Entry& e : scratch.neighbors.entries) {
     const Agent& b = crowd.agents[static_cast<std::size_t>(e.index)];
     const AgentConstraint c = agent_constraint(a.position, a.velocity, a.radius, b.position,
@@ -71,10 +82,11 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
     ws.per_thread.resize(static_cast<std::size_t>(threads));
   }
   const AgentKdTree& tree = ws.tree;
+  ws.neighbor_hint_sq.resize(n, 0.0);
   if (threads == 1) {
     ThreadScratch& scratch = ws.per_thread[0];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t num_hard = build_constraints(crowd, i, dt, tree, scratch);
+      const std::size_t num_hard = build_constraints(crowd, i, dt, tree, scratch, ws.neighbor_hint_sq[i]);
       out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
     }
     return;
@@ -85,7 +97,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
-    const std::size_t num_hard = build_constraints(crowd, k, dt, tree, scratch);
+    const std::size_t num_hard = build_constraints(crowd, k, dt, tree, scratch, ws.neighbor_hint_sq[k]);
     out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
   }
 }

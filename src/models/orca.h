@@ -24,8 +24,10 @@ class Orca : public MotionModel {
 
   /// Builds agent i's half-planes into scratch.lines (obstacle lines first); returns how many are
   /// obstacle lines (kept hard by the fallback). Requires ws.tree built over the crowd.
+  /// `neighbor_hint_sq` is agent i's search-range guess (see AgentKdTree::query), updated here.
   std::size_t build_constraints(const CrowdView& crowd, std::size_t i, double dt,
-                                const AgentKdTree& tree, ThreadScratch& scratch) const;
+                                const AgentKdTree& tree, ThreadScratch& scratch,
+                                double& neighbor_hint_sq) const;
 
  protected:
   /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).

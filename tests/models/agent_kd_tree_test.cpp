@@ -73,5 +73,43 @@ TEST(AgentKdTree, GrowingAndShrinkingCrowds) {
   EXPECT_TRUE(found.entries.empty());
 }
 
+TEST(AgentKdTree, RangeHintNeverChangesTheAnswer) {
+  // A lattice (many exact distance ties, where the visit order decides who is kept) and a random
+  // crowd; hints too small (fall back), about right, and larger than the range.
+  std::vector<Vec2> lattice;
+  for (int x = 0; x < 15; ++x) {
+    for (int y = 0; y < 12; ++y) lattice.emplace_back(0.8 * x, 0.8 * y);
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coord(0.0, 20.0);
+  std::vector<Vec2> scattered(300);
+  for (Vec2& p : scattered) p = Vec2(coord(rng), coord(rng));
+  for (const auto* positions : {&lattice, &scattered}) {
+    AgentKdTree tree;
+    tree.build(*positions);
+    NeighborList plain;
+    NeighborList hinted;
+    int fell_back = 0;
+    for (std::size_t i = 0; i < positions->size(); ++i) {
+      const Vec2& p = (*positions)[i];
+      const int self = static_cast<int>(i);
+      tree.query(p, self, 100.0, 10, plain);
+      ASSERT_EQ(plain.entries.size(), 10u);
+      for (const double hint : {0.01, 0.5 * plain.entries.back().dist_sq,
+                                plain.entries.back().dist_sq, 1.0001 * plain.entries.back().dist_sq,
+                                4.0 * plain.entries.back().dist_sq, 200.0}) {
+        tree.query(p, self, 100.0, 10, hinted, hint);
+        if (hint <= plain.entries.back().dist_sq) ++fell_back;
+        ASSERT_EQ(hinted.entries.size(), plain.entries.size());
+        for (std::size_t n = 0; n < plain.entries.size(); ++n) {
+          EXPECT_EQ(hinted.entries[n].index, plain.entries[n].index) << "agent " << i << " hint " << hint;
+          EXPECT_EQ(hinted.entries[n].dist_sq, plain.entries[n].dist_sq);
+        }
+      }
+    }
+    EXPECT_GT(fell_back, 0);
+  }
+}
+
 }  // namespace
 }  // namespace porca::models
