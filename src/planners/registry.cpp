@@ -26,6 +26,7 @@ const std::vector<ParamInfo> kPomdpParams = {
     {"range", "m, (0, 100]; default 10"},
     {"pedestrian_noise", "m, [0, 5]; default 0.1"},
     {"observation_cell", "m, (0, 10]; default 1"},
+    {"collision_margin", "m, [0, 1]: closer to the footprint than this counts as a collision; default 0"},
     {"belief_sigma", "m/s, (0, 10]; default 0.5"},
     {"motion_model", "the model inside the POMDP: porca | orca | pref-vel | const-vel; default by planner"},
 };
@@ -139,6 +140,7 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     p.range = params.number(name, "range", p.range, 1e-3, 100.0);
     p.pedestrian_noise = params.number(name, "pedestrian_noise", p.pedestrian_noise, 0.0, 5.0);
     p.observation_cell = params.number(name, "observation_cell", p.observation_cell, 1e-3, 10.0);
+    p.collision_margin = params.number(name, "collision_margin", p.collision_margin, 0.0, 1.0);
     BeliefParams b;
     b.sigma = params.number(name, "belief_sigma", b.sigma, 1e-3, 10.0);
     const auto& sc = context.scenario();

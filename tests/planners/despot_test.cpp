@@ -214,5 +214,22 @@ TEST(DrivingPomdp, RewardsAreThePapers) {
   EXPECT_LT(pomdp.upper_bound(free), 0.0);
 }
 
+TEST(DrivingPomdp, CollisionMarginWidensTheFootprint) {
+  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
+      R"({"pedestrians": [{"position": [10, 3], "intention": "stop"}]})")));
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  // A pedestrian 0.03 m beside the footprint's flank (half width + radius + 0.03).
+  planners::DrivingPomdp::State st;
+  st.arc = 5.0;
+  st.pedestrians = {{{5.0, 0.5 * s.vehicle.width + 0.3 + 0.03}, {0, 0}, 1.0, 0.3, 0}};
+  planners::DrivingPomdpParams params;
+  EXPECT_FALSE(planners::DrivingPomdp(s, *model, path, params).collides(st));
+  params.collision_margin = 0.02;
+  EXPECT_FALSE(planners::DrivingPomdp(s, *model, path, params).collides(st));
+  params.collision_margin = 0.05;
+  EXPECT_TRUE(planners::DrivingPomdp(s, *model, path, params).collides(st));
+}
+
 }  // namespace
 }  // namespace porca::testing

@@ -36,7 +36,9 @@ bool DrivingPomdp::collides(const State& s) const {
   va.length = scenario_.vehicle.length;
   va.width = scenario_.vehicle.width;
   for (const auto& p : s.pedestrians) {
-    if (models::distance_to_footprint(va, p.position) < p.radius) return true;
+    if (models::distance_to_footprint(va, p.position) < p.radius + params_.collision_margin) {
+      return true;
+    }
   }
   return false;
 }

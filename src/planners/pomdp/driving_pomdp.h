@@ -32,6 +32,14 @@ struct DrivingPomdpParams {
   double pedestrian_noise = 0.1;
   double observation_cell = 1.0;  ///< m, > 0: cells of the observation hash.
   double collision_reward = -1000.0;  ///< x (v^2 + 0.5).
+  /// m, [0, 1]: a pedestrian closer than this to the footprint counts as hit. The world counts a
+  /// contact within Box2D's skin (about 0.01 m) at any moment of a step, the POMDP only at the
+  /// step's end, so a margin should stop it planning to brush past people. Measured on the five
+  /// benchmark trials that touched someone (docs/TABLE2.md): 0.02-0.05 m removes some touches,
+  /// not the plaza's (walkers who step into the front), and from 0.03 m the vehicle freezes
+  /// beside people standing 3 cm from its path (none of them moves for a vehicle that stands
+  /// still). Hence 0: larger is safer against standing people and deadlocks dense crowds.
+  double collision_margin = 0.0;
   double action_penalty = -0.1;   ///< Per ACCELERATE or DECELERATE.
   double discount = 0.95;
   /// m: the default policy decelerates for a pedestrian this close ahead of the footprint.
