@@ -55,9 +55,10 @@ struct ModelWorkspace {
   std::vector<Vec2> positions;
   std::vector<ThreadScratch> per_thread;
   std::vector<AgentUpdate> updates;
-  /// Per agent: a neighbour-search range (m^2) expected to hold its max_neighbors nearest, from
-  /// the previous step (0 = no guess). Only speeds the search up; results never depend on it.
-  std::vector<double> neighbor_hint_sq;
+  /// Per agent, its neighbours of the previous step (max_neighbors slots each, -1 = none). Their
+  /// farthest present distance bounds the search range (see AgentKdTree::query): a speed-up
+  /// only, the results never depend on it.
+  std::vector<int> previous_neighbors;
 };
 
 class MotionModel {

@@ -12,7 +12,7 @@ namespace porca::models {
 
 std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, double dt,
                                     const AgentKdTree& tree, ThreadScratch& scratch,
-                                    double& neighbor_hint_sq) const {
+                                    std::span<int> previous_neighbors) const {
   const Agent& a = crowd.agents[i];
   std::vector<Line>& lines = scratch.lines;
   lines.clear();
@@ -43,14 +43,24 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, doubl
     }
   }
 
+  // Last step's neighbours are still max_neighbors agents; the farthest of them now bounds the
+  // distance of the max_neighbors-th nearest, so the search can start with that range.
+  double hint_sq = 0.0;
+  const std::size_t n = crowd.agents.size();
+  for (const int j : previous_neighbors) {
+    if (j < 0 || static_cast<std::size_t>(j) >= n || static_cast<std::size_t>(j) == i) {
+      hint_sq = 0.0;
+      break;
+    }
+    hint_sq = std::max(hint_sq, abs_sq(a.position - crowd.agents[static_cast<std::size_t>(j)].position));
+  }
+  if (hint_sq > 0.0) hint_sq = std::nextafter(hint_sq, range_sq);  // the search range is strict
   tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors, scratch.neighbors,
-             neighbor_hint_sq);
-  // Next step's guess: the farthest neighbour, moved apart by one step of this agent's top speed.
+             hint_sq);
   const auto& found = scratch.neighbors.entries;
-  neighbor_hint_sq =
-      found.size() == static_cast<std::size_t>(params_.max_neighbors) && !found.empty()
-          ? sqr(std::sqrt(found.back().dist_sq) + a.max_speed * dt)
-          : 0.0;
+  for (std::size_t k = 0; k < previous_neighbors.size(); ++k) {
+    previous_neighbors[k] = found.size() == previous_neighbors.size() ? found[k].index : -1;
+  }
   for (const NeighborList::Entry& e : scratch.neighbors.entries) {
     const Agent& b = crowd.agents[static_cast<std::size_t>(e.index)];
     const AgentConstraint c = agent_constraint(a.position, a.velocity, a.radius, b.position,
@@ -82,11 +92,15 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
     ws.per_thread.resize(static_cast<std::size_t>(threads));
   }
   const AgentKdTree& tree = ws.tree;
-  ws.neighbor_hint_sq.resize(n, 0.0);
+  const auto slots = static_cast<std::size_t>(std::max(0, params_.max_neighbors));
+  if (ws.previous_neighbors.size() != n * slots) ws.previous_neighbors.assign(n * slots, -1);
+  const auto previous = [&ws, slots](std::size_t i) {
+    return std::span<int>(ws.previous_neighbors).subspan(i * slots, slots);
+  };
   if (threads == 1) {
     ThreadScratch& scratch = ws.per_thread[0];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t num_hard = build_constraints(crowd, i, dt, tree, scratch, ws.neighbor_hint_sq[i]);
+      const std::size_t num_hard = build_constraints(crowd, i, dt, tree, scratch, previous(i));
       out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
     }
     return;
@@ -97,7 +111,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
-    const std::size_t num_hard = build_constraints(crowd, k, dt, tree, scratch, ws.neighbor_hint_sq[k]);
+    const std::size_t num_hard = build_constraints(crowd, k, dt, tree, scratch, previous(k));
     out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
   }
 }

@@ -24,10 +24,11 @@ class Orca : public MotionModel {
 
   /// Builds agent i's half-planes into scratch.lines (obstacle lines first); returns how many are
   /// obstacle lines (kept hard by the fallback). Requires ws.tree built over the crowd.
-  /// `neighbor_hint_sq` is agent i's search-range guess (see AgentKdTree::query), updated here.
+  /// `previous_neighbors` holds agent i's neighbours of the last step (max_neighbors slots, -1 =
+  /// none, any content is safe) and is overwritten with this step's.
   std::size_t build_constraints(const CrowdView& crowd, std::size_t i, double dt,
                                 const AgentKdTree& tree, ThreadScratch& scratch,
-                                double& neighbor_hint_sq) const;
+                                std::span<int> previous_neighbors) const;
 
  protected:
   /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).

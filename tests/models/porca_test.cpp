@@ -72,8 +72,8 @@ double measured_share(const Orca& model, double gap) {
   const std::vector<Vec2> positions = {ped.position};
   tree.build(positions);
   ThreadScratch scratch;
-  double hint = 0.0;
-  model.build_constraints(CrowdView{agents, nullptr, vehicles}, 0, 0.1, tree, scratch, hint);
+  std::vector<int> previous(10, -1);
+  model.build_constraints(CrowdView{agents, nullptr, vehicles}, 0, 0.1, tree, scratch, previous);
   EXPECT_EQ(scratch.lines.size(), 1u);
   std::array<FootprintDisc, kMaxFootprintDiscs> discs;
   vehicle_discs(vehicle, discs);
