@@ -19,6 +19,7 @@
 #include "models/half_plane.h"
 #include "models/linear_program.h"
 #include "models/obstacle_set.h"
+#include "models/vehicle_footprint.h"
 
 namespace porca::models {
 
@@ -59,6 +60,8 @@ struct ModelWorkspace {
   /// farthest present distance bounds the search range (see AgentKdTree::query): a speed-up
   /// only, the results never depend on it.
   std::vector<int> previous_neighbors;
+  /// The crowd's vehicles, resolved once per step (indexed like CrowdView::vehicles).
+  std::vector<VehicleShape> vehicle_shapes;
 };
 
 class MotionModel {

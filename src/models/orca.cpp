@@ -10,9 +10,9 @@
 
 namespace porca::models {
 
-std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, double dt,
-                                    const AgentKdTree& tree, ThreadScratch& scratch,
-                                    std::span<int> previous_neighbors) const {
+std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
+                                    std::size_t i, double dt, const AgentKdTree& tree,
+                                    ThreadScratch& scratch, std::span<int> previous_neighbors) const {
   const Agent& a = crowd.agents[i];
   std::vector<Line>& lines = scratch.lines;
   lines.clear();
@@ -27,13 +27,13 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::size_t i, doubl
   const std::size_t num_hard = lines.size();
 
   const double range_sq = sqr(params_.neighbor_dist);
-  std::array<FootprintDisc, kMaxFootprintDiscs> discs;
-  for (const VehicleAgent& vehicle : crowd.vehicles) {
-    const int n = vehicle_discs(vehicle, discs);
-    const double gap = distance_to_footprint(vehicle, a.position) - a.radius;
+  for (std::size_t v = 0; v < crowd.vehicles.size(); ++v) {
+    const VehicleAgent& vehicle = crowd.vehicles[v];
+    const VehicleShape& shape = shapes[v];
+    const double gap = shape.footprint.distance(a.position) - a.radius;
     const double responsibility = vehicle_responsibility(gap);
-    for (int k = 0; k < n; ++k) {
-      const FootprintDisc& disc = discs[static_cast<std::size_t>(k)];
+    for (int k = 0; k < shape.disc_count; ++k) {
+      const FootprintDisc& disc = shape.discs[static_cast<std::size_t>(k)];
       if (!(abs_sq(disc.center - a.position) < range_sq)) continue;
       const AgentConstraint c =
           agent_constraint(a.position, a.velocity, a.radius, disc.center, vehicle.velocity,
@@ -94,13 +94,16 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   const AgentKdTree& tree = ws.tree;
   const auto slots = static_cast<std::size_t>(std::max(0, params_.max_neighbors));
   if (ws.previous_neighbors.size() != n * slots) ws.previous_neighbors.assign(n * slots, -1);
+  ws.vehicle_shapes.clear();
+  for (const VehicleAgent& v : crowd.vehicles) ws.vehicle_shapes.emplace_back(v);
+  const std::span<const VehicleShape> shapes = ws.vehicle_shapes;
   const auto previous = [&ws, slots](std::size_t i) {
     return std::span<int>(ws.previous_neighbors).subspan(i * slots, slots);
   };
   if (threads == 1) {
     ThreadScratch& scratch = ws.per_thread[0];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t num_hard = build_constraints(crowd, i, dt, tree, scratch, previous(i));
+      const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, tree, scratch, previous(i));
       out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
     }
     return;
@@ -111,7 +114,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
-    const std::size_t num_hard = build_constraints(crowd, k, dt, tree, scratch, previous(k));
+    const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, tree, scratch, previous(k));
     out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
   }
 }

@@ -26,9 +26,10 @@ class Orca : public MotionModel {
   /// obstacle lines (kept hard by the fallback). Requires ws.tree built over the crowd.
   /// `previous_neighbors` holds agent i's neighbours of the last step (max_neighbors slots, -1 =
   /// none, any content is safe) and is overwritten with this step's.
-  std::size_t build_constraints(const CrowdView& crowd, std::size_t i, double dt,
-                                const AgentKdTree& tree, ThreadScratch& scratch,
-                                std::span<int> previous_neighbors) const;
+  /// `shapes` are crowd.vehicles resolved (VehicleShape), in the same order.
+  std::size_t build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
+                                std::size_t i, double dt, const AgentKdTree& tree,
+                                ThreadScratch& scratch, std::span<int> previous_neighbors) const;
 
  protected:
   /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).

@@ -37,15 +37,42 @@ inline int vehicle_discs(const VehicleAgent& v, std::array<FootprintDisc, kMaxFo
   return n;
 }
 
+/// The vehicle's rectangle with its heading resolved once, for loops that measure many points
+/// against the same vehicle (sin and cos per pedestrian were a visible cost).
+struct Footprint {
+  explicit Footprint(const VehicleAgent& v)
+      : position(v.position),
+        axis(std::cos(v.heading), std::sin(v.heading)),
+        half_length(0.5 * v.length),
+        half_width(0.5 * v.width) {}
+
+  /// Distance (m) from a point to the rectangle; 0 inside.
+  double distance(const Vec2& point) const {
+    const Vec2 d = point - position;
+    const double along = std::fabs(dot(d, axis)) - half_length;
+    const double across = std::fabs(det(axis, d)) - half_width;
+    const double ox = std::max(along, 0.0);
+    const double oy = std::max(across, 0.0);
+    return std::sqrt(ox * ox + oy * oy);
+  }
+
+  Vec2 position;
+  Vec2 axis;  ///< Unit heading.
+  double half_length;
+  double half_width;
+};
+
 /// Distance (m) from a point to the vehicle's rectangle; 0 inside.
 inline double distance_to_footprint(const VehicleAgent& v, const Vec2& point) {
-  const Vec2 axis(std::cos(v.heading), std::sin(v.heading));
-  const Vec2 d = point - v.position;
-  const double along = std::fabs(dot(d, axis)) - 0.5 * v.length;
-  const double across = std::fabs(det(axis, d)) - 0.5 * v.width;
-  const double ox = std::max(along, 0.0);
-  const double oy = std::max(across, 0.0);
-  return std::sqrt(ox * ox + oy * oy);
+  return Footprint(v).distance(point);
 }
+
+/// Everything a crowd step needs of one vehicle, computed once per step.
+struct VehicleShape {
+  explicit VehicleShape(const VehicleAgent& v) : footprint(v) { disc_count = vehicle_discs(v, discs); }
+  Footprint footprint;
+  int disc_count = 0;
+  std::array<FootprintDisc, kMaxFootprintDiscs> discs;  ///< The first disc_count are used.
+};
 
 }  // namespace porca::models

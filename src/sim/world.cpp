@@ -198,10 +198,10 @@ models::VehicleAgent World::vehicle_agent() const {
 }
 
 double World::clearance() const {
-  const auto v = vehicle_agent();
+  const models::Footprint footprint(vehicle_agent());
   double best = std::numeric_limits<double>::infinity();
   for (const auto& p : pedestrians_) {
-    best = std::min(best, models::distance_to_footprint(v, p.agent.position) - p.agent.radius);
+    best = std::min(best, footprint.distance(p.agent.position) - p.agent.radius);
   }
   return best;
 }

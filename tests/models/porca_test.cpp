@@ -73,7 +73,9 @@ double measured_share(const Orca& model, double gap) {
   tree.build(positions);
   ThreadScratch scratch;
   std::vector<int> previous(10, -1);
-  model.build_constraints(CrowdView{agents, nullptr, vehicles}, 0, 0.1, tree, scratch, previous);
+  const std::vector<VehicleShape> shapes = {VehicleShape(vehicle)};
+  model.build_constraints(CrowdView{agents, nullptr, vehicles}, shapes, 0, 0.1, tree, scratch,
+                          previous);
   EXPECT_EQ(scratch.lines.size(), 1u);
   std::array<FootprintDisc, kMaxFootprintDiscs> discs;
   vehicle_discs(vehicle, discs);

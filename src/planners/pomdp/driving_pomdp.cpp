@@ -35,8 +35,9 @@ bool DrivingPomdp::collides(const State& s) const {
   va.heading = pose.heading;
   va.length = scenario_.vehicle.length;
   va.width = scenario_.vehicle.width;
+  const models::Footprint footprint(va);
   for (const auto& p : s.pedestrians) {
-    if (models::distance_to_footprint(va, p.position) < p.radius + params_.collision_margin) {
+    if (footprint.distance(p.position) < p.radius + params_.collision_margin) {
       return true;
     }
   }
