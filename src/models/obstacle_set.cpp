@@ -6,6 +6,14 @@ namespace porca::models {
 
 ObstacleSet::ObstacleSet(std::span<const Polygon> polygons) {
   for (const Polygon& polygon : polygons) {
+    Bounds b{polygon[0].x(), polygon[0].y(), polygon[0].x(), polygon[0].y()};
+    for (const Vec2& p : polygon) {
+      b.min_x = std::min(b.min_x, p.x());
+      b.min_y = std::min(b.min_y, p.y());
+      b.max_x = std::max(b.max_x, p.x());
+      b.max_y = std::max(b.max_y, p.y());
+    }
+    bounds_.push_back(b);
     const int first = static_cast<int>(vertices_.size());
     const int n = static_cast<int>(polygon.size());
     for (int i = 0; i < n; ++i) {
@@ -123,7 +131,15 @@ int ObstacleSet::build(std::vector<int> edges) {
 
 void ObstacleSet::query(const Vec2& position, double range_sq,
                         std::vector<std::pair<double, int>>& out) const {
-  query_node(root_, position, range_sq, out);
+  // Every edge (and every cut of one) lies in its polygon's box, so it is no nearer than the box.
+  const double x = position.x();
+  const double y = position.y();
+  const bool near_any = std::any_of(bounds_.begin(), bounds_.end(), [&](const Bounds& b) {
+    return sqr(std::max({0.0, b.min_x - x, x - b.max_x})) +
+               sqr(std::max({0.0, b.min_y - y, y - b.max_y})) <
+           range_sq;
+  });
+  if (near_any) query_node(root_, position, range_sq, out);
 }
 
 void ObstacleSet::query_node(int node, const Vec2& position, double range_sq,

@@ -52,6 +52,10 @@ class ObstacleSet {
     int right = -1;
   };
 
+  struct Bounds {
+    double min_x, min_y, max_x, max_y;
+  };
+
   int build(std::vector<int> edges);
   void query_node(int node, const Vec2& position, double range_sq,
                   std::vector<std::pair<double, int>>& out) const;
@@ -59,6 +63,9 @@ class ObstacleSet {
   std::vector<Vertex> vertices_;
   std::vector<Node> nodes_;
   int root_ = -1;
+  /// Each polygon's bounding box: an agent farther than the range from all of them sees no
+  /// edge, and most agents of an open plaza are; the box test is cheaper than the partition's.
+  std::vector<Bounds> bounds_;
 };
 
 }  // namespace porca::models
