@@ -2,6 +2,7 @@ include(GoogleTest)
 
 # One test binary per layer, mirroring src/.
 add_executable(models_tests
+  models/agent_grid_test.cpp
   models/agent_kd_tree_test.cpp
   models/linear_program_test.cpp
   models/orca_test.cpp

@@ -1,5 +1,6 @@
 # Motion models: Eigen only (no Box2D, no JSON, no I/O, no global state).
 add_library(porca_models STATIC
+  agent_grid.cpp
   agent_kd_tree.cpp
   linear_program.cpp
   model_registry.cpp

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "models/agent.h"
+#include "models/agent_grid.h"
 #include "models/agent_kd_tree.h"
 #include "models/half_plane.h"
 #include "models/linear_program.h"
@@ -53,6 +54,7 @@ struct ModelWorkspace {
   /// the caller already runs in parallel (trials, particles).
   int threads = 1;
   AgentKdTree tree;
+  AgentGrid grid;  ///< Answers neighbour queries whose answer is unique; the tree the rest.
   std::vector<Vec2> positions;
   std::vector<ThreadScratch> per_thread;
   std::vector<AgentUpdate> updates;

@@ -10,9 +10,16 @@
 
 namespace porca::models {
 
+namespace {
+/// m: the neighbour grid's cell. About the spacing of a walking crowd (0.1-1 people per m^2), so
+/// that a query's square meets a few cells of a few people each; any value gives the same answers.
+constexpr double kGridCell = 2.5;
+}  // namespace
+
 std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
                                     std::size_t i, double dt, const AgentKdTree& tree,
-                                    ThreadScratch& scratch, std::span<int> previous_neighbors) const {
+                                    const AgentGrid* grid, ThreadScratch& scratch,
+                                    std::span<int> previous_neighbors) const {
   const Agent& a = crowd.agents[i];
   std::vector<Line>& lines = scratch.lines;
   lines.clear();
@@ -55,8 +62,13 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const Vehi
     hint_sq = std::max(hint_sq, abs_sq(a.position - crowd.agents[static_cast<std::size_t>(j)].position));
   }
   if (hint_sq > 0.0) hint_sq = std::nextafter(hint_sq, range_sq);  // the search range is strict
-  tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors, scratch.neighbors,
-             hint_sq);
+  const bool unique = grid != nullptr && hint_sq > 0.0 && hint_sq < range_sq &&
+                      grid->query_unique(a.position, static_cast<int>(i), hint_sq,
+                                         params_.max_neighbors, scratch.neighbors);
+  if (!unique) {
+    tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors,
+               scratch.neighbors, hint_sq);
+  }
   const auto& found = scratch.neighbors.entries;
   for (std::size_t k = 0; k < previous_neighbors.size(); ++k) {
     previous_neighbors[k] = found.size() == previous_neighbors.size() ? found[k].index : -1;
@@ -92,6 +104,12 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
     ws.per_thread.resize(static_cast<std::size_t>(threads));
   }
   const AgentKdTree& tree = ws.tree;
+  // Small crowds (a POMDP's) are one scan of the tree's items; the grid pays off above that.
+  const AgentGrid* grid = nullptr;
+  if (n > 2 * static_cast<std::size_t>(AgentKdTree::kMaxLeafSize)) {
+    ws.grid.build(ws.positions, kGridCell);
+    grid = &ws.grid;
+  }
   const auto slots = static_cast<std::size_t>(std::max(0, params_.max_neighbors));
   if (ws.previous_neighbors.size() != n * slots) ws.previous_neighbors.assign(n * slots, -1);
   ws.vehicle_shapes.clear();
@@ -103,7 +121,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   if (threads == 1) {
     ThreadScratch& scratch = ws.per_thread[0];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, tree, scratch, previous(i));
+      const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, tree, grid, scratch, previous(i));
       out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
     }
     return;
@@ -114,7 +132,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
-    const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, tree, scratch, previous(k));
+    const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, tree, grid, scratch, previous(k));
     out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
   }
 }

@@ -27,9 +27,11 @@ class Orca : public MotionModel {
   /// `previous_neighbors` holds agent i's neighbours of the last step (max_neighbors slots, -1 =
   /// none, any content is safe) and is overwritten with this step's.
   /// `shapes` are crowd.vehicles resolved (VehicleShape), in the same order.
+  /// `grid` may be null (the tree answers every query).
   std::size_t build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
                                 std::size_t i, double dt, const AgentKdTree& tree,
-                                ThreadScratch& scratch, std::span<int> previous_neighbors) const;
+                                const AgentGrid* grid, ThreadScratch& scratch,
+                                std::span<int> previous_neighbors) const;
 
  protected:
   /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).

@@ -74,7 +74,7 @@ double measured_share(const Orca& model, double gap) {
   ThreadScratch scratch;
   std::vector<int> previous(10, -1);
   const std::vector<VehicleShape> shapes = {VehicleShape(vehicle)};
-  model.build_constraints(CrowdView{agents, nullptr, vehicles}, shapes, 0, 0.1, tree, scratch,
+  model.build_constraints(CrowdView{agents, nullptr, vehicles}, shapes, 0, 0.1, tree, nullptr, scratch,
                           previous);
   EXPECT_EQ(scratch.lines.size(), 1u);
   std::array<FootprintDisc, kMaxFootprintDiscs> discs;
