@@ -90,15 +90,7 @@ bool AgentGrid::query_unique(const Vec2& position, int self, double range_sq, in
       const double dx = px - item.x;
       const double dy = py - item.y;
       const double dist_sq = dx * dx + dy * dy;
-      if (!(dist_sq < range) || item.index == self) continue;
-      if (found.size() < keep) found.push_back({dist_sq, item.index});
-      std::size_t m = found.size() - 1;
-      while (m != 0 && dist_sq < found[m - 1].dist_sq) {
-        found[m] = found[m - 1];
-        --m;
-      }
-      found[m] = {dist_sq, item.index};
-      if (found.size() == keep) range = found.back().dist_sq;
+      if (dist_sq < range && item.index != self) out.insert(dist_sq, item.index, keep, range);
     }
   }
   if (found.size() < k) return false;

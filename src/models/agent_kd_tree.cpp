@@ -89,23 +89,15 @@ void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max
 
 void AgentKdTree::scan(double px, double py, int self, double& range_sq, std::size_t max_neighbors,
                        std::int32_t begin, std::int32_t end, NeighborList& out) const {
-  auto& entries = out.entries;
   const Item* items = items_.data();
   for (std::int32_t i = begin; i < end; ++i) {
     const Item& item = items[i];
     const double dx = px - item.x;
     const double dy = py - item.y;
     const double dist_sq = dx * dx + dy * dy;
-    if (!(dist_sq < range_sq) || item.index == self) continue;
-    // Insertion into the sorted list; once it is full, the range shrinks to its last entry.
-    if (entries.size() < max_neighbors) entries.push_back({dist_sq, item.index});
-    std::size_t k = entries.size() - 1;
-    while (k != 0 && dist_sq < entries[k - 1].dist_sq) {
-      entries[k] = entries[k - 1];
-      --k;
+    if (dist_sq < range_sq && item.index != self) {
+      out.insert(dist_sq, item.index, max_neighbors, range_sq);
     }
-    entries[k] = {dist_sq, item.index};
-    if (entries.size() == max_neighbors) range_sq = entries.back().dist_sq;
   }
 }
 

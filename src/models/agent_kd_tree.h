@@ -25,6 +25,20 @@ struct NeighborList {
     int index;
   };
   std::vector<Entry> entries;
+
+  /// Inserts an agent found at `dist_sq` (< `range_sq`) after the entries nearer or as near,
+  /// keeping at most `capacity`; once full, `range_sq` shrinks to the last entry, which prunes
+  /// the rest of the search.
+  void insert(double dist_sq, int index, std::size_t capacity, double& range_sq) {
+    if (entries.size() < capacity) entries.push_back({dist_sq, index});
+    std::size_t k = entries.size() - 1;
+    while (k != 0 && dist_sq < entries[k - 1].dist_sq) {
+      entries[k] = entries[k - 1];
+      --k;
+    }
+    entries[k] = {dist_sq, index};
+    if (entries.size() == capacity) range_sq = entries.back().dist_sq;
+  }
 };
 
 class AgentKdTree {
