@@ -45,7 +45,7 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
       return a->seed < b->seed;
     });
     long long successes = 0, collided = 0, collided_all = 0, timeouts = 0, collisions = 0, touched = 0;
-    std::vector<double> travel, accel, speed, clearance, p50, p95, pmax, trials_per;
+    std::vector<double> travel, accel, speed, clearance, p50, p95, pmax, trials_per, realtime;
     for (const auto* r : g) {
       collided_all += r->collided;
       timeouts += r->timeouts;
@@ -54,6 +54,7 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
       p95.push_back(r->planning_ms_p95);
       pmax.push_back(r->planning_ms_max);
       trials_per.push_back(r->mean_despot_trials);
+      realtime.push_back(r->realtime_factor);
       if (std::isfinite(r->min_clearance_m)) clearance.push_back(r->min_clearance_m);
       if (!r->reached_goal) continue;
       ++successes;
@@ -84,6 +85,9 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
                           {"max", pmax.empty() ? 0.0 : *std::max_element(pmax.begin(), pmax.end())}};
     row["despot_trials_per_decision"] = mean(trials_per)["value"];
     row["timeouts"] = timeouts;
+    row["realtime_factor"] = {
+        {"median", pct(realtime, 0.5)},
+        {"min", realtime.empty() ? 0.0 : *std::min_element(realtime.begin(), realtime.end())}};
     rows.push_back(row);
   }
   return {{"rows", rows}};
@@ -101,7 +105,7 @@ std::string summary_csv(const nlohmann::json& summary) {
       "travel_time_s_hi,accel_decel,accel_decel_lo,accel_decel_hi,mean_speed,"
       "collision_rate_all_trials,contact_rate,collisions_total,min_clearance_m_mean,min_clearance_m_min,"
       "planning_ms_p50_median,planning_ms_p95_median,planning_ms_max,despot_trials_per_decision,"
-      "timeouts\n";
+      "timeouts,realtime_factor_median,realtime_factor_min\n";
   for (const auto& r : summary.at("rows")) {
     std::vector<std::string> f = {r["scenario"].get<std::string>(), r["planner"].get<std::string>(),
                                   num(r["trials"]), num(r["successes"])};
@@ -121,6 +125,8 @@ std::string summary_csv(const nlohmann::json& summary) {
     f.push_back(num(r["planning_ms"]["max"]));
     f.push_back(num(r["despot_trials_per_decision"]));
     f.push_back(num(r["timeouts"]));
+    f.push_back(num(r["realtime_factor"]["median"]));
+    f.push_back(num(r["realtime_factor"]["min"]));
     for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + f[i];
     out += "\n";
   }

@@ -21,6 +21,7 @@ nlohmann::json deterministic(const std::string& summary_file) {
   auto s = nlohmann::json::parse(read_text(summary_file));
   for (auto& r : s["rows"]) {
     r.erase("planning_ms");
+    r.erase("realtime_factor");
   }
   return s;
 }
