@@ -66,25 +66,23 @@ class AgentKdTree {
   std::size_t size() const { return items_.size(); }
 
  private:
-  // Compact on purpose: a query touches a few nodes and leaves per agent and every agent queries
-  // once per step, so the tree's bytes (not its arithmetic) set the cost.
   struct Item {
     double x, y;
     int index;
   };
   struct Node {
-    std::int32_t begin = 0;
-    std::int32_t end = 0;
-    std::int32_t left = 0;
-    std::int32_t right = 0;
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    std::size_t left = 0;
+    std::size_t right = 0;
     double min_x = 0, max_x = 0, min_y = 0, max_y = 0;
   };
 
-  void build_node(std::int32_t begin, std::int32_t end, std::int32_t node);
-  void scan(double px, double py, int self, double& range_sq, std::size_t max_neighbors,
-            std::int32_t begin, std::int32_t end, NeighborList& out) const;
-  void query_node(double px, double py, int self, double& range_sq, std::size_t max_neighbors,
-                  std::int32_t node, NeighborList& out) const;
+  void build_node(std::size_t begin, std::size_t end, std::size_t node);
+  void scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
+            std::size_t begin, std::size_t end, NeighborList& out) const;
+  void query_node(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
+                  std::size_t node, NeighborList& out) const;
 
   std::vector<Item> items_;
   std::vector<Node> nodes_;

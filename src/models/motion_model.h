@@ -47,6 +47,12 @@ struct ThreadScratch {
   LpScratch lp;
 };
 
+/// The step's neighbour indexes over the crowd, built by the model in compute().
+struct NeighborIndex {
+  const AgentKdTree& tree;               ///< Defines the answer (ties in its visit order).
+  const AgentGrid* grid = nullptr;       ///< Optional: answers when the answer is unique.
+};
+
 /// Mutable memory a model uses during a step. Owned by the caller (a trial, a POMDP search);
 /// keeps the neighbour tree's permutation from step to step.
 struct ModelWorkspace {

@@ -17,9 +17,9 @@ constexpr double kGridCell = 2.5;
 }  // namespace
 
 std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
-                                    std::size_t i, double dt, const AgentKdTree& tree,
-                                    const AgentGrid* grid, ThreadScratch& scratch,
-                                    std::span<int> previous_neighbors) const {
+                                    std::size_t i, double dt, const NeighborIndex& index,
+                                    std::span<int> previous_neighbors,
+                                    ThreadScratch& scratch) const {
   const Agent& a = crowd.agents[i];
   std::vector<Line>& lines = scratch.lines;
   lines.clear();
@@ -62,12 +62,12 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const Vehi
     hint_sq = std::max(hint_sq, abs_sq(a.position - crowd.agents[static_cast<std::size_t>(j)].position));
   }
   if (hint_sq > 0.0) hint_sq = std::nextafter(hint_sq, range_sq);  // the search range is strict
-  const bool unique = grid != nullptr && hint_sq > 0.0 && hint_sq < range_sq &&
-                      grid->query_unique(a.position, static_cast<int>(i), hint_sq,
-                                         params_.max_neighbors, scratch.neighbors);
+  const bool unique = index.grid != nullptr && hint_sq > 0.0 && hint_sq < range_sq &&
+                      index.grid->query_unique(a.position, static_cast<int>(i), hint_sq,
+                                               params_.max_neighbors, scratch.neighbors);
   if (!unique) {
-    tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors,
-               scratch.neighbors, hint_sq);
+    index.tree.query(a.position, static_cast<int>(i), range_sq, params_.max_neighbors,
+                     scratch.neighbors, hint_sq);
   }
   const auto& found = scratch.neighbors.entries;
   for (std::size_t k = 0; k < previous_neighbors.size(); ++k) {
@@ -103,15 +103,20 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   if (ws.per_thread.size() < static_cast<std::size_t>(threads)) {
     ws.per_thread.resize(static_cast<std::size_t>(threads));
   }
-  const AgentKdTree& tree = ws.tree;
-  // Small crowds (a POMDP's) are one scan of the tree's items; the grid pays off above that.
-  const AgentGrid* grid = nullptr;
-  if (n > 2 * static_cast<std::size_t>(AgentKdTree::kMaxLeafSize)) {
-    ws.grid.build(ws.positions, kGridCell);
-    grid = &ws.grid;
-  }
   const auto slots = static_cast<std::size_t>(std::max(0, params_.max_neighbors));
   if (ws.previous_neighbors.size() != n * slots) ws.previous_neighbors.assign(n * slots, -1);
+  // The grid serves agents that had max_neighbors neighbours last step (they bring a range).
+  // Small crowds (a POMDP's) are one scan of the tree's items, and in sparse ones few agents
+  // have a full list: build it only where most will use it.
+  NeighborIndex index{ws.tree};
+  if (n > 2 * static_cast<std::size_t>(AgentKdTree::kMaxLeafSize) && slots > 0) {
+    std::size_t with_range = 0;
+    for (std::size_t i = 0; i < n; ++i) with_range += ws.previous_neighbors[i * slots] >= 0;
+    if (2 * with_range >= n) {
+      ws.grid.build(ws.positions, kGridCell);
+      index.grid = &ws.grid;
+    }
+  }
   ws.vehicle_shapes.clear();
   for (const VehicleAgent& v : crowd.vehicles) ws.vehicle_shapes.emplace_back(v);
   const std::span<const VehicleShape> shapes = ws.vehicle_shapes;
@@ -121,7 +126,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   if (threads == 1) {
     ThreadScratch& scratch = ws.per_thread[0];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, tree, grid, scratch, previous(i));
+      const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, index, previous(i), scratch);
       out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
     }
     return;
@@ -132,7 +137,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
-    const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, tree, grid, scratch, previous(k));
+    const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, index, previous(k), scratch);
     out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
   }
 }

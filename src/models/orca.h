@@ -23,15 +23,13 @@ class Orca : public MotionModel {
   const OrcaParams& params() const { return params_; }
 
   /// Builds agent i's half-planes into scratch.lines (obstacle lines first); returns how many are
-  /// obstacle lines (kept hard by the fallback). Requires ws.tree built over the crowd.
-  /// `previous_neighbors` holds agent i's neighbours of the last step (max_neighbors slots, -1 =
-  /// none, any content is safe) and is overwritten with this step's.
-  /// `shapes` are crowd.vehicles resolved (VehicleShape), in the same order.
-  /// `grid` may be null (the tree answers every query).
+  /// obstacle lines (kept hard by the fallback). `shapes` are crowd.vehicles resolved, in the same
+  /// order; `index` is built over the crowd's positions. `previous_neighbors` holds agent i's
+  /// neighbours of the last step (max_neighbors slots, -1 = none; a speed-up only, any content
+  /// gives the same answer) and is overwritten with this step's.
   std::size_t build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
-                                std::size_t i, double dt, const AgentKdTree& tree,
-                                const AgentGrid* grid, ThreadScratch& scratch,
-                                std::span<int> previous_neighbors) const;
+                                std::size_t i, double dt, const NeighborIndex& index,
+                                std::span<int> previous_neighbors, ThreadScratch& scratch) const;
 
  protected:
   /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).

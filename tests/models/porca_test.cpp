@@ -74,8 +74,8 @@ double measured_share(const Orca& model, double gap) {
   ThreadScratch scratch;
   std::vector<int> previous(10, -1);
   const std::vector<VehicleShape> shapes = {VehicleShape(vehicle)};
-  model.build_constraints(CrowdView{agents, nullptr, vehicles}, shapes, 0, 0.1, tree, nullptr, scratch,
-                          previous);
+  model.build_constraints(CrowdView{agents, nullptr, vehicles}, shapes, 0, 0.1, NeighborIndex{tree},
+                          previous, scratch);
   EXPECT_EQ(scratch.lines.size(), 1u);
   std::array<FootprintDisc, kMaxFootprintDiscs> discs;
   vehicle_discs(vehicle, discs);
