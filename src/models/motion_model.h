@@ -40,7 +40,7 @@ struct AgentUpdate {
 };
 
 /// Scratch memory for one thread.
-struct ThreadScratch {
+struct alignas(64) ThreadScratch {  // A cache line of its own: threads write their vectors' ends.
   std::vector<Line> lines;
   NeighborList neighbors;
   std::vector<std::pair<double, int>> obstacle_neighbors;
