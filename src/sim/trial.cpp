@@ -29,7 +29,25 @@ void append_float(std::string& out, double x) {
   const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
   out.append(buf, r.ptr);
 }
-void append_double(std::string& out, double x) { out += format_double(x); }
+/// Shortest round-trip text, as format_double() writes it (0 for -0), without a temporary string.
+void append_double(std::string& out, double x) {
+  if (x == 0.0) {
+    out += '0';
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  if (r.ec == std::errc()) {
+    out.append(buf, r.ptr);
+  } else {
+    out += "nan";
+  }
+}
+void append_int(std::string& out, long long x) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
 
 const char* action_name(SpeedAction a) {
   switch (a) {
@@ -107,7 +125,9 @@ void append_step(std::string& out, bool first, const World& w, SpeedAction actio
   for (const auto& p : w.pedestrians()) {
     if (!first_ped) out += ',';
     first_ped = false;
-    out += '[' + std::to_string(p.id) + ',';
+    out += '[';
+    append_int(out, p.id);
+    out += ',';
     append_float(out, p.agent.position.x());
     out += ',';
     append_float(out, p.agent.position.y());
@@ -119,7 +139,7 @@ void append_step(std::string& out, bool first, const World& w, SpeedAction actio
     if (p.intention == kStopIntention) {
       out += "\"stop\"";
     } else {
-      out += std::to_string(p.intention);
+      append_int(out, p.intention);
     }
     out += ',';
     append_double(out, p.agent.patience);
@@ -128,12 +148,12 @@ void append_step(std::string& out, bool first, const World& w, SpeedAction actio
   out += "],\"collisions\":[";
   for (std::size_t i = 0; i < hits.size(); ++i) {
     if (i) out += ',';
-    out += std::to_string(hits[i]);
+    append_int(out, hits[i]);
   }
   out += "],\"contacts\":[";
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     if (i) out += ',';
-    out += std::to_string(contacts[i]);
+    append_int(out, contacts[i]);
   }
   out += ']';
   if (new_path) {
@@ -178,6 +198,11 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
   std::string* trace = options.trace;
   if (trace) {
     trace->clear();
+    // Room for every step up front (untouched pages cost nothing): growing a megabytes-long
+    // string by doubling copied it again and again.
+    const double steps = simspec.time_limit / simspec.physics_dt() + 2.0;
+    const double bytes = steps * (160.0 + 56.0 * static_cast<double>(r.pedestrians));
+    trace->reserve(static_cast<std::size_t>(std::min(bytes, 256.0 * 1024 * 1024)));
     begin_trace(*trace, scenario, r.planner, seed, *path);
     append_step(*trace, true, world, SpeedAction::kMaintain, {}, {}, nullptr);
   }
