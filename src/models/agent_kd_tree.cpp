@@ -110,8 +110,7 @@ void AgentKdTree::query_node(const Vec2& position, int self, double& range_sq,
   const double px = position.x();
   const double py = position.y();
   const auto box_dist_sq = [px, py](const Node& b) {
-    return sqr(std::max(0.0, b.min_x - px)) + sqr(std::max(0.0, px - b.max_x)) +
-           sqr(std::max(0.0, b.min_y - py)) + sqr(std::max(0.0, py - b.max_y));
+    return dist_sq_point_box(px, py, b.min_x, b.min_y, b.max_x, b.max_y);
   };
   const double dist_left = box_dist_sq(nodes_[nd.left]);
   const double dist_right = box_dist_sq(nodes_[nd.right]);

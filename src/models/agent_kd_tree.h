@@ -10,7 +10,6 @@
 // grow with the crowd.
 #pragma once
 
-#include <cstdint>
 #include <span>
 #include <vector>
 

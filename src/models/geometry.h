@@ -6,6 +6,7 @@
 // with its double-precision build to the last few bits, not merely to 1e-6.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -46,6 +47,13 @@ inline double dist_sq_point_segment(const Vec2& a, const Vec2& b, const Vec2& c)
   if (r < 0.0) return abs_sq(c - a);
   if (r > 1.0) return abs_sq(c - b);
   return abs_sq(c - (a + r * (b - a)));
+}
+
+/// Squared distance from (x, y) to the box [min_x, max_x] x [min_y, max_y]; 0 inside.
+inline double dist_sq_point_box(double x, double y, double min_x, double min_y, double max_x,
+                                double max_y) {
+  return sqr(std::max(0.0, min_x - x)) + sqr(std::max(0.0, x - max_x)) +
+         sqr(std::max(0.0, min_y - y)) + sqr(std::max(0.0, y - max_y));
 }
 
 /// The vector rotated by +90 degrees (counter-clockwise).

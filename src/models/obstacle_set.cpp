@@ -135,9 +135,7 @@ void ObstacleSet::query(const Vec2& position, double range_sq,
   const double x = position.x();
   const double y = position.y();
   const bool near_any = std::any_of(bounds_.begin(), bounds_.end(), [&](const Bounds& b) {
-    return sqr(std::max({0.0, b.min_x - x, x - b.max_x})) +
-               sqr(std::max({0.0, b.min_y - y, y - b.max_y})) <
-           range_sq;
+    return dist_sq_point_box(x, y, b.min_x, b.min_y, b.max_x, b.max_y) < range_sq;
   });
   if (near_any) query_node(root_, position, range_sq, out);
 }

@@ -34,11 +34,24 @@ std::optional<long long> parse_integer(std::string_view text) {
   return value;
 }
 
-std::string format_double(double x) {
-  if (x == 0.0) return "0";  // Also turns -0 into 0.
+void append_double(std::string& out, double x) {
+  if (x == 0.0) {  // Also turns -0 into 0.
+    out += '0';
+    return;
+  }
   char buffer[32];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+  if (ec == std::errc()) {
+    out.append(buffer, end);
+  } else {
+    out += "nan";
+  }
+}
+
+std::string format_double(double x) {
+  std::string out;
+  append_double(out, x);
+  return out;
 }
 
 std::vector<std::string_view> split_csv_line(std::string_view line) {

@@ -29,20 +29,6 @@ void append_float(std::string& out, double x) {
   const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
   out.append(buf, r.ptr);
 }
-/// Shortest round-trip text, as format_double() writes it (0 for -0), without a temporary string.
-void append_double(std::string& out, double x) {
-  if (x == 0.0) {
-    out += '0';
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  if (r.ec == std::errc()) {
-    out.append(buf, r.ptr);
-  } else {
-    out += "nan";
-  }
-}
 void append_int(std::string& out, long long x) {
   char buf[24];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);

@@ -281,13 +281,14 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
   // of its footprint). A pedestrian who walks into the flank or the tail of a vehicle driving
   // past or away is a contact, not a collision.
   contacts_ = new_collisions_;
-  const Vec2 axis(std::cos(next.heading), std::sin(next.heading));
+  const models::Footprint footprint(vehicle_agent());
+  const Vec2& axis = footprint.axis;
   const Vec2 side(-axis.y(), axis.x());
   std::size_t kept = 0;
   for (const int id : new_collisions_) {
-    const Vec2 d = pedestrians_[static_cast<std::size_t>(id)].agent.position - next.position;
-    const double a = std::clamp(d.dot(axis), -0.5 * scenario_.vehicle.length, 0.5 * scenario_.vehicle.length);
-    const double b = std::clamp(d.dot(side), -0.5 * scenario_.vehicle.width, 0.5 * scenario_.vehicle.width);
+    const Vec2 d = pedestrians_[static_cast<std::size_t>(id)].agent.position - footprint.position;
+    const double a = std::clamp(d.dot(axis), -footprint.half_length, footprint.half_length);
+    const double b = std::clamp(d.dot(side), -footprint.half_width, footprint.half_width);
     Vec2 n = d - (a * axis + b * side);  // from the footprint's nearest point
     if (n.squaredNorm() < 1e-12) n = d;  // centre inside the footprint
     if (n.dot(axis) > 0.0) new_collisions_[kept++] = id;
