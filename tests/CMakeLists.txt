@@ -8,6 +8,7 @@ add_executable(models_tests
   models/orca_test.cpp
   models/patience_test.cpp
   models/porca_test.cpp
+  models/swept_contact_test.cpp
   models/velocity_obstacle_test.cpp)
 target_link_libraries(models_tests PRIVATE porca_models GTest::gtest_main porca_flags)
 target_compile_definitions(models_tests PRIVATE
@@ -22,6 +23,7 @@ set_property(TARGET sim_tests PROPERTY WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(planners_tests planners/hybrid_astar_test.cpp planners/baselines_test.cpp
+  planners/driving_pomdp_test.cpp
   planners/despot_test.cpp)
 target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
 target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)

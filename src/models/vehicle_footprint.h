@@ -41,10 +41,10 @@ inline int vehicle_discs(const VehicleAgent& v, std::array<FootprintDisc, kMaxFo
 /// against the same vehicle (sin and cos per pedestrian were a visible cost).
 struct Footprint {
   explicit Footprint(const VehicleAgent& v)
-      : position(v.position),
-        axis(std::cos(v.heading), std::sin(v.heading)),
-        half_length(0.5 * v.length),
-        half_width(0.5 * v.width) {}
+      : Footprint(v.position, Vec2(std::cos(v.heading), std::sin(v.heading)), 0.5 * v.length,
+                  0.5 * v.width) {}
+  Footprint(const Vec2& centre, const Vec2& unit_heading, double half_length_m, double half_width_m)
+      : position(centre), axis(unit_heading), half_length(half_length_m), half_width(half_width_m) {}
 
   /// Distance (m) from a point to the rectangle; 0 inside.
   double distance(const Vec2& point) const {

@@ -58,7 +58,7 @@ void append_path(std::string& out, const Path& path) {
 }
 
 void begin_trace(std::string& out, const Scenario& s, const std::string& planner,
-                 std::uint64_t seed, const Path& path) {
+                 std::uint64_t seed, const Path& path, const World& world) {
   nlohmann::json map;
   map["bounds"] = {{s.bounds.min.x(), s.bounds.min.y()}, {s.bounds.max.x(), s.bounds.max.y()}};
   map["obstacles"] = nlohmann::json::array();
@@ -71,6 +71,7 @@ void begin_trace(std::string& out, const Scenario& s, const std::string& planner
   for (const auto& g : s.goals) map["goals"].push_back({g.x(), g.y()});
   map["vehicle"] = {{"length", s.vehicle.length},
                     {"width", s.vehicle.width},
+                    {"wheelbase", s.vehicle.wheelbase},
                     {"max_speed", s.vehicle.max_speed},
                     {"goal", {s.vehicle.goal.x(), s.vehicle.goal.y()}},
                     {"goal_tolerance", s.vehicle.goal_tolerance}};
@@ -82,6 +83,20 @@ void begin_trace(std::string& out, const Scenario& s, const std::string& planner
   out += ",\"dt\":";
   append_double(out, s.simulation.physics_dt());
   out += ",\"map\":" + map.dump();
+  // What it takes to recompute every contact from the trace alone (docs/SCENARIOS.md, "trace").
+  out += ",\"collision_speed\":";
+  append_double(out, s.simulation.collision_speed);
+  out += ",\"pedestrian_radii\":[";
+  for (std::size_t i = 0; i < world.pedestrians().size(); ++i) {
+    const auto& p = world.pedestrians()[i];
+    if (i) out += ',';
+    out += '[';
+    append_int(out, p.id);
+    out += ',';
+    append_double(out, p.agent.radius);
+    out += ']';
+  }
+  out += ']';
   out += ",\"path\":";
   append_path(out, path);
   out += ",\"pedestrian_fields\":[\"id\",\"x\",\"y\",\"vx\",\"vy\",\"hidden_intention\","
@@ -189,7 +204,7 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
     const double steps = simspec.time_limit / simspec.physics_dt() + 2.0;
     const double bytes = steps * (160.0 + 56.0 * static_cast<double>(r.pedestrians));
     trace->reserve(static_cast<std::size_t>(std::min(bytes, 256.0 * 1024 * 1024)));
-    begin_trace(*trace, scenario, r.planner, seed, *path);
+    begin_trace(*trace, scenario, r.planner, seed, *path, world);
     append_step(*trace, true, world, SpeedAction::kMaintain, {}, {}, nullptr);
   }
 
@@ -243,7 +258,7 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
       const auto& hits = world.step(speed, steering, *path, world_rng);
       r.collisions += static_cast<int>(hits.size());
       r.contacts += static_cast<int>(world.last_contacts().size());
-      r.min_clearance_m = std::min(r.min_clearance_m, world.clearance());
+      r.min_clearance_m = std::min(r.min_clearance_m, world.last_min_clearance());
       r.distance_m += speed * dt;
       if (trace) {
         append_step(*trace, false, world, sub == 0 ? cmd.action : SpeedAction::kMaintain, hits,

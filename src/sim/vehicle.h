@@ -3,6 +3,7 @@
 // planner that steers (Dynamic-Hybrid-A*).
 #pragma once
 
+#include "models/swept_contact.h"
 #include "sim/path.h"
 #include "sim/planner_interface.h"
 #include "sim/rng.h"
@@ -17,16 +18,29 @@ struct VehicleState {
   double path_arc = 0.0;  ///< m: arc length of the pose's projection on the path.
 };
 
-/// Applies one speed action for one planner period: the speed changes by +-acceleration*period
-/// plus Gaussian control noise (only when it changes), clamped to [0, max_speed]. A target speed
-/// (const-speed) replaces the action.
+/// The speed a command asks for over the next planner period: the current speed changed by
+/// +-acceleration x period (paper §V-B2: ACCELERATE, MAINTAIN, DECELERATE), or Const-Speed's
+/// target; not yet clamped.
+inline double commanded_speed(const VehicleSpec& spec, double period, double speed,
+                              SpeedAction action) {
+  return speed + static_cast<int>(action) * spec.acceleration * period;
+}
+
+/// Imperfect speed control (paper §V-B4, "a small Gaussian noise to the transition"): whatever
+/// the action, MAINTAIN included, the speed reached is the commanded one plus N(0, control_noise),
+/// clamped to [0, max_speed]. The world and the POMDP both call this, with their own streams.
+inline double noisy_speed(const VehicleSpec& spec, double commanded, Rng& rng) {
+  const double noise = spec.control_noise > 0 ? rng.normal(0.0, spec.control_noise) : 0.0;
+  return std::clamp(commanded + noise, 0.0, spec.max_speed);
+}
+
+/// The speed over the next planner period after `command`.
 inline double next_speed(const VehicleSpec& spec, double period, double speed,
                          const Command& command, Rng& rng) {
-  if (command.target_speed) return std::clamp(*command.target_speed, 0.0, spec.max_speed);
-  if (command.action == SpeedAction::kMaintain) return speed;
-  const double dv = static_cast<int>(command.action) * spec.acceleration * period;
-  const double noise = spec.control_noise > 0 ? rng.normal(0.0, spec.control_noise) : 0.0;
-  return std::clamp(speed + dv + noise, 0.0, spec.max_speed);
+  const double commanded = command.target_speed
+                               ? *command.target_speed
+                               : commanded_speed(spec, period, speed, command.action);
+  return noisy_speed(spec, commanded, rng);
 }
 
 /// Pure pursuit (Coulter 1992) toward the point one look-ahead distance further along the path.
@@ -43,22 +57,35 @@ inline double pure_pursuit_steering(const VehicleSpec& spec, const VehicleState&
   return std::clamp(steer, -spec.max_steer, spec.max_steer);
 }
 
+/// Heading change (rad) of the kinematic bicycle over `dt` at `speed` with `steering` held.
+inline double turn_over(const VehicleSpec& spec, double speed, double steering, double dt) {
+  return speed * std::tan(steering) / spec.wheelbase * dt;
+}
+
 /// One step of the kinematic bicycle (reference point: the footprint's centre; the heading rate
 /// is v tan(steer) / wheelbase), integrated along the exact arc.
 inline Pose step_pose(const VehicleSpec& spec, const Pose& pose, double speed, double steering,
                       double dt) {
-  const double omega = speed * std::tan(steering) / spec.wheelbase;
+  const double turn = turn_over(spec, speed, steering, dt);
   Pose next = pose;
-  const double dh = omega * dt;
-  if (std::fabs(dh) < 1e-9) {
-    next.position += speed * dt * Vec2(std::cos(pose.heading), std::sin(pose.heading));
-  } else {
-    const double r = speed / omega;
-    next.position += r * Vec2(std::sin(pose.heading + dh) - std::sin(pose.heading),
-                              std::cos(pose.heading) - std::cos(pose.heading + dh));
-  }
-  next.heading = std::remainder(pose.heading + dh, 2.0 * M_PI);
+  next.position += models::arc_displacement(pose.heading, speed * dt, turn);
+  next.heading = std::remainder(pose.heading + turn, 2.0 * M_PI);
   return next;
+}
+
+/// The footprint's motion over the same step, for the continuous collision test: its end pose is
+/// step_pose()'s, computed by the same expression.
+inline models::VehicleSweep vehicle_sweep(const VehicleSpec& spec, const Pose& pose, double speed,
+                                          double steering, double dt) {
+  models::VehicleSweep s;
+  s.position = pose.position;
+  s.heading = pose.heading;
+  s.distance = speed * dt;
+  s.turn = turn_over(spec, speed, steering, dt);
+  s.duration = dt;
+  s.half_length = 0.5 * spec.length;
+  s.half_width = 0.5 * spec.width;
+  return s;
 }
 
 }  // namespace porca::sim

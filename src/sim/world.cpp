@@ -16,8 +16,13 @@ namespace {
 
 // Fixture tags (b2FixtureUserData::pointer).
 constexpr std::uintptr_t kTagStatic = 0;
-constexpr std::uintptr_t kTagVehicle = 1;
 constexpr std::uintptr_t kTagPedestrianBase = 2;
+
+// Box2D's solver iterations per step: the values its manual recommends (8 velocity, 3 position).
+// Pedestrians only touch each other and the walls (the crowd model keeps them apart), so more
+// iterations would change nothing that a trial measures.
+constexpr int kVelocityIterations = 8;
+constexpr int kPositionIterations = 3;
 
 b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 
@@ -99,26 +104,10 @@ std::vector<Pedestrian> generate_crowd(const Scenario& s, Rng& rng) {
   return crowd;
 }
 
-class World::ContactListener final : public b2ContactListener {
- public:
-  explicit ContactListener(std::vector<int>& hits) : hits_(hits) {}
-  void BeginContact(b2Contact* contact) override {
-    const auto a = contact->GetFixtureA()->GetUserData().pointer;
-    const auto b = contact->GetFixtureB()->GetUserData().pointer;
-    if (a == kTagVehicle && b >= kTagPedestrianBase) hits_.push_back(static_cast<int>(b - kTagPedestrianBase));
-    if (b == kTagVehicle && a >= kTagPedestrianBase) hits_.push_back(static_cast<int>(a - kTagPedestrianBase));
-  }
-
- private:
-  std::vector<int>& hits_;
-};
-
 World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const VehicleState& vehicle)
     : scenario_(scenario), pedestrians_(std::move(crowd)), vehicle_(vehicle) {
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
-  listener_ = std::make_unique<ContactListener>(new_collisions_);
-  world_->SetContactListener(listener_.get());
 
   // Static geometry: obstacles (outward normals: counter-clockwise loops) and the bounds
   // (inward normals: the box's corners clockwise).
@@ -163,26 +152,10 @@ World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const Vehi
     bodies_.push_back(body);
   }
 
-  {
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    def.position = to_b2(vehicle_.pose.position);
-    def.angle = static_cast<float>(vehicle_.pose.heading);
-    def.allowSleep = false;
-    vehicle_body_ = world_->CreateBody(&def);
-    b2PolygonShape box;
-    box.SetAsBox(static_cast<float>(0.5 * scenario_.vehicle.length),
-                 static_cast<float>(0.5 * scenario_.vehicle.width));
-    b2FixtureDef fd;
-    fd.shape = &box;
-    fd.friction = 0.0f;
-    // A sensor: contacts are reported but nobody is pushed. Pedestrians avoid the vehicle by
-    // their own model; a kinematic box shoving people about would make one collision many.
-    fd.isSensor = true;
-    fd.userData.pointer = kTagVehicle;
-    vehicle_body_->CreateFixture(&fd);
-  }
   agents_.resize(pedestrians_.size());
+  step_start_.resize(pedestrians_.size());
+  episodes_.resize(pedestrians_.size());
+  last_min_clearance_ = clearance();
 }
 
 World::~World() = default;
@@ -251,20 +224,16 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
     bodies_[i]->SetLinearVelocity(to_b2(u.velocity));
   }
 
-  // The vehicle: our pose is authoritative; Box2D gets the velocity that carries it there.
+  // The vehicle moves by its own kinematics while Box2D moves the pedestrians.
+  const models::VehicleSweep sweep = vehicle_sweep(scenario_.vehicle, vehicle_.pose, speed, steering, dt);
   const Pose next = step_pose(scenario_.vehicle, vehicle_.pose, speed, steering, dt);
-  const double dh = std::remainder(next.heading - vehicle_.pose.heading, 2.0 * M_PI);
-  vehicle_body_->SetLinearVelocity(to_b2((next.position - vehicle_.pose.position) / dt));
-  vehicle_body_->SetAngularVelocity(static_cast<float>(dh / dt));
-
-  new_collisions_.clear();
-  world_->Step(static_cast<float>(dt), 8, 3);
+  for (std::size_t i = 0; i < pedestrians_.size(); ++i) step_start_[i] = pedestrians_[i].agent.position;
+  world_->Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
 
   vehicle_.pose = next;
   vehicle_.speed = speed;
   vehicle_.steering = steering;
   vehicle_.path_arc = path.project(next.position, vehicle_.path_arc, 3.0 + speed * dt);
-  vehicle_body_->SetTransform(to_b2(next.position), static_cast<float>(next.heading));
   for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
     const b2Vec2 p = bodies_[i]->GetPosition();
     const b2Vec2 v = bodies_[i]->GetLinearVelocity();
@@ -272,29 +241,41 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
     pedestrians_[i].agent.velocity = Vec2(v.x, v.y);
   }
   time_ += dt;
-  if (speed <= scenario_.simulation.collision_speed) new_collisions_.clear();
-  std::sort(new_collisions_.begin(), new_collisions_.end());
-  new_collisions_.erase(std::unique(new_collisions_.begin(), new_collisions_.end()),
-                        new_collisions_.end());
-  // Contacts are every new touch while moving; collisions those where the vehicle drives into
-  // the pedestrian: its velocity has a positive component toward them (from the nearest point
-  // of its footprint). A pedestrian who walks into the flank or the tail of a vehicle driving
-  // past or away is a contact, not a collision.
-  contacts_ = new_collisions_;
-  const models::Footprint footprint(vehicle_agent());
-  const Vec2& axis = footprint.axis;
-  const Vec2 side(-axis.y(), axis.x());
-  std::size_t kept = 0;
-  for (const int id : new_collisions_) {
-    const Vec2 d = pedestrians_[static_cast<std::size_t>(id)].agent.position - footprint.position;
-    const double a = std::clamp(d.dot(axis), -footprint.half_length, footprint.half_length);
-    const double b = std::clamp(d.dot(side), -footprint.half_width, footprint.half_width);
-    Vec2 n = d - (a * axis + b * side);  // from the footprint's nearest point
-    if (n.squaredNorm() < 1e-12) n = d;  // centre inside the footprint
-    if (n.dot(axis) > 0.0) new_collisions_[kept++] = id;
-  }
-  new_collisions_.resize(kept);
+  measure_contacts(sweep, speed);
   return new_collisions_;
+}
+
+void World::measure_contacts(const models::VehicleSweep& sweep, double speed) {
+  new_collisions_.clear();
+  contacts_.clear();
+  const bool moving = speed > scenario_.simulation.collision_speed;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
+    const Pedestrian& p = pedestrians_[i];
+    // Resolving each pedestrian's minimum only below the best so far keeps far ones at two
+    // evaluations; the step's minimum is exact all the same.
+    const models::SweptContact c =
+        models::swept_contact(sweep, step_start_[i], p.agent.position, p.agent.radius, best);
+    best = std::min(best, c.min_clearance);
+    Episode& e = episodes_[i];
+    if (!c.overlapped()) {
+      e = {};
+      continue;
+    }
+    if (!e.open) e = {};  // a new episode
+    // An episode is judged once, at its first moment with the vehicle moving: a contact, and a
+    // collision (the paper's sense: the vehicle drives into the pedestrian) if the pedestrian is
+    // then ahead of the footprint. One who walks into the flank or the tail of a vehicle driving
+    // past or away is a contact only; one touched by a standing vehicle that then drives on
+    // into them is a collision.
+    if (moving && !e.judged) {
+      e.judged = true;
+      contacts_.push_back(p.id);
+      if (c.ahead) new_collisions_.push_back(p.id);
+    }
+    e.open = c.overlap_at_end;
+  }
+  last_min_clearance_ = best;
 }
 
 }  // namespace porca::sim

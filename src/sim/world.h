@@ -5,14 +5,16 @@
 //    their velocities from one snapshot, Box2D moves them and resolves contacts with each other,
 //    the obstacles and the vehicle. Box2D's (single-precision) positions and velocities are read
 //    back as the authoritative pedestrian state.
-//  - The vehicle is a kinematic box (a sensor: it reports contacts but pushes nobody, so driving
-//    through a pedestrian is one collision, not a shove that makes many). Its double-precision
-//    pose (ours) is authoritative; Box2D gets the velocity that carries it to the next pose.
+//  - The vehicle is not a Box2D body: it moves by its own kinematics (double precision) and pushes
+//    nobody (driving through a pedestrian is one collision, not a shove that makes many).
+//    Pedestrians avoid it by their model.
 //  - Obstacles are static chain loops (any simple polygon; one-sided, normals outward); the world
 //    bounds are a chain loop facing inward.
-//  - A contact listener records each new vehicle-pedestrian contact; while the vehicle moves faster
-//    than simulation.collision_speed it is a contact, and a collision when the vehicle moves
-//    toward the pedestrian (docs/METRICS.md).
+//  - Vehicle-pedestrian contact is measured in continuous time over each step by
+//    models::swept_contact (the test the POMDP plans with): an overlap at any moment of the step
+//    is a contact episode; judged at its first moment with the vehicle faster than
+//    simulation.collision_speed, it is a contact, and a collision when the vehicle then moves
+//    toward the pedestrian; once per episode (docs/METRICS.md).
 // The crowd model's neighbour queries use its kd-tree (models/agent_kd_tree.h), rebuilt each
 // step in O(n log n) with a per-agent query cost that does not grow with the crowd (measured by
 // `porca crowd-bench`), and which keeps the reference library's neighbour order.
@@ -55,35 +57,46 @@ class World {
   double time() const { return time_; }
 
   /// One physics step of scenario.simulation.physics_dt: pedestrians' preferred velocities
-  /// (with noise from `rng`, which also draws new goals), the crowd model, the vehicle moving at `speed` with
-  /// `steering`, Box2D. Returns the ids of pedestrians newly hit (collisions) in this step:
-  /// new contacts while the vehicle moves, in which it moves toward the pedestrian.
+  /// (with noise from `rng`, which also draws new goals), the crowd model reacting to the vehicle
+  /// as it is now, then the vehicle moving at `speed` with `steering` while Box2D moves the
+  /// pedestrians. Returns the ids of pedestrians hit in this step (collisions: contact episodes
+  /// counted in this step in which the moving vehicle drives toward the pedestrian).
   const std::vector<int>& step(double speed, double steering, const Path& path, Rng& rng);
-  /// Every new contact of the last step while the vehicle moved (collisions included).
+  /// The contact episodes counted in the last step (collisions included): overlaps at any moment
+  /// of the step while the vehicle moved faster than simulation.collision_speed.
   const std::vector<int>& last_contacts() const { return contacts_; }
+  /// Smallest clearance (m) between the footprint and any pedestrian's disc at any moment of the
+  /// last step (negative: overlap depth); infinity with no pedestrians.
+  double last_min_clearance() const { return last_min_clearance_; }
 
   /// The vehicle as pedestrians see it.
   models::VehicleAgent vehicle_agent() const;
-  /// Smallest distance (m) between the vehicle's footprint and any pedestrian's disc (negative
-  /// when overlapping); infinity with no pedestrians.
+  /// Smallest distance (m) between the vehicle's footprint and any pedestrian's disc now
+  /// (negative when overlapping); infinity with no pedestrians.
   double clearance() const;
 
  private:
-  class ContactListener;
+  /// One vehicle-pedestrian contact episode: consecutive steps with an overlap.
+  struct Episode {
+    bool open = false;    ///< Overlapping at the end of the last step.
+    bool judged = false;  ///< Counted (as a contact, and maybe a collision) already.
+  };
   void update_preferred_velocities(Rng& rng);
+  void measure_contacts(const models::VehicleSweep& sweep, double speed);
 
   const Scenario& scenario_;
   std::vector<Pedestrian> pedestrians_;
   VehicleState vehicle_;
   double time_ = 0.0;
   std::unique_ptr<b2World> world_;
-  std::unique_ptr<ContactListener> listener_;
   std::vector<b2Body*> bodies_;
-  b2Body* vehicle_body_ = nullptr;
   std::vector<models::Agent> agents_;  ///< Scratch: the snapshot the crowd model reads.
+  std::vector<Vec2> step_start_;       ///< Scratch: pedestrians' positions at the step's start.
   models::ModelWorkspace workspace_;
+  std::vector<Episode> episodes_;      ///< Per pedestrian (indexed like pedestrians_).
   std::vector<int> new_collisions_;
   std::vector<int> contacts_;
+  double last_min_clearance_ = 0.0;
 };
 
 }  // namespace porca::sim

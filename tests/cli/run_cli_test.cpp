@@ -26,7 +26,12 @@ TEST(RunCli, PrintsTheTrialFieldsAsOneJsonLine) {
 }
 
 TEST(RunCli, SpeedFlagSetsConstSpeed) {
-  const auto r = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --planner const-speed --speed 0.9");
+  // Without control noise the speed is exactly the flag's (with it, every period adds its own).
+  TempDir dir;
+  auto scenario = nlohmann::json::parse(read_text(kScenarios + "oncoming_crowd.json"));
+  scenario["vehicle"]["control_noise"] = 0.0;
+  const std::string file = dir.write("quiet.json", scenario.dump());
+  const auto r = run_porca("run --scenario " + file + " --planner const-speed --speed 0.9");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["mean_speed"].get<double>(), 0.9, 1e-9);

@@ -42,7 +42,99 @@ TEST(World, APedestrianWalkingIntoAStoppedVehicleIsNotACollision) {
   const auto r = sim::run_trial(limited, planner, sim::waypoint_path(limited), 1);
   EXPECT_FALSE(r.reached_goal);
   EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.contacts, 0);
   EXPECT_LT(r.min_clearance_m, 0.0);  // it did walk through the vehicle
+}
+
+/// Speeds by decision: schedule[k] at decision k, the last one after that.
+class SpeedSchedule final : public sim::Planner {
+ public:
+  explicit SpeedSchedule(std::vector<double> schedule) : schedule_(std::move(schedule)) {}
+  std::string_view name() const override { return "speed-schedule"; }
+  sim::Command decide(const sim::Observation&, Rng&) override {
+    sim::Command c;
+    c.target_speed = schedule_[std::min(k_++, schedule_.size() - 1)];
+    return c;
+  }
+
+ private:
+  std::vector<double> schedule_;
+  std::size_t k_ = 0;
+};
+
+// The cases of the stationary-crowd trial in which Box2D's step-late sensor contacts got it
+// wrong: a 6.6 mm gap counted (at the next step's speed), a 16.7 mm overlap not counted.
+TEST(World, ASixMillimetreGapBesideTheFlankIsNoContact) {
+  const double lateral = 0.5 * 0.87 + 0.3 + 0.0066;
+  json crowd = json::parse(R"({"model": "const-vel", "noise": 0, "pedestrians": []})");
+  crowd["pedestrians"].push_back({{"position", {4.0, lateral}}, {"intention", "stop"}});
+  const auto s = scenario_from(corridor_json(crowd));
+  FixedSpeed planner(0.36);
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  ASSERT_TRUE(r.reached_goal);
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_NEAR(r.min_clearance_m, 0.0066, 1e-6);
+}
+
+TEST(World, ASeventeenMillimetreOverlapIsACollisionWhateverTheNextSpeed) {
+  // The front edge starts at x = 0.77 and advances 0.12 m per step at 0.36 m/s; after three
+  // steps it overlaps the standing disc by 16.7 mm, then the vehicle almost stops (0.002 m/s).
+  const double x = 0.77 + 0.3 + 3 * 0.12 - 0.0167;
+  json crowd = json::parse(R"({"model": "const-vel", "noise": 0, "pedestrians": []})");
+  crowd["pedestrians"].push_back({{"position", {x, 0.0}}, {"intention", "stop"}});
+  auto s = scenario_from(corridor_json(crowd));
+  s.simulation.time_limit = 3.0;
+  SpeedSchedule planner({0.36, 0.36, 0.36, 0.002});
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_EQ(r.contacts, 1);
+  EXPECT_NEAR(r.min_clearance_m, -0.0167 - 6 * 0.002 / 3, 1e-6);
+}
+
+TEST(World, AFastCrossingBetweenTwoStepEndsIsCaught) {
+  // Relative to the vehicle (0.3 m/s), the pedestrian crosses the front-left corner at 2 m/s on
+  // a line 0.28 m from it: clear of the footprint at both ends of the step (0.43 m), 2 cm deep in
+  // it half-way.
+  const double v = 0.3, dt = 1.0 / 3.0;
+  const sim::Vec2 corner(0.77, 0.435);
+  const sim::Vec2 diagonal = sim::Vec2(1, 1).normalized(), across = sim::Vec2(-1, 1).normalized();
+  const sim::Vec2 relative = 2.0 * across;
+  // Half-way through the first step the corner has moved by v dt / 2.
+  const sim::Vec2 mid = corner + sim::Vec2(0.5 * v * dt, 0) + 0.28 * diagonal;
+  const sim::Vec2 start = mid - 0.5 * dt * relative - sim::Vec2(0.5 * v * dt, 0);
+  const sim::Vec2 velocity = relative + sim::Vec2(v, 0);
+  json crowd = json::parse(R"({"model": "const-vel", "noise": 0, "pedestrians": []})");
+  crowd["pedestrians"].push_back({{"position", {start.x(), start.y()}},
+                                  {"velocity", {velocity.x(), velocity.y()}},
+                                  {"intention", "stop"}, {"max_speed", 3.0}});
+  auto s = scenario_from(corridor_json(crowd));
+  s.simulation.time_limit = dt;
+  sim::VehicleState vs;
+  vs.pose = s.vehicle.start;
+  vs.speed = v;
+  Rng crowd_rng(1);
+  sim::World world(s, sim::generate_crowd(s, crowd_rng), vs);
+  EXPECT_GT(world.clearance(), 0.1);
+  Rng rng(2);
+  const auto& hits = world.step(v, 0.0, *sim::waypoint_path(s), rng);
+  EXPECT_GT(world.clearance(), 0.1);  // clear again at the step's end
+  EXPECT_EQ(world.last_contacts().size(), 1u);
+  EXPECT_EQ(hits.size(), 1u);  // the corner met it from the front
+  EXPECT_NEAR(world.last_min_clearance(), -0.02, 1e-6);
+}
+
+TEST(World, TouchedByAStandingVehicleThatDrivesOnIsOneCollision) {
+  // The disc touches the front of a vehicle standing still (no contact), which then drives on
+  // into it: the episode is judged at its first moving moment.
+  json crowd = json::parse(R"({"model": "const-vel", "noise": 0, "pedestrians": []})");
+  crowd["pedestrians"].push_back({{"position", {0.77 + 0.3 + 0.05, 0.0}}, {"intention", "stop"}});
+  auto s = scenario_from(corridor_json(crowd));
+  s.simulation.time_limit = 4.0;
+  SpeedSchedule planner({0.3, 0.0, 0.0, 0.0, 0.6});
+  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_EQ(r.contacts, 1);
 }
 
 TEST(World, APedestrianCatchingUpFromBehindIsAContactNotACollision) {

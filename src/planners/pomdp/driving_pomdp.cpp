@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "models/preferred_velocity.h"
 #include "models/vehicle_footprint.h"
+#include "sim/vehicle.h"
 
 namespace porca::planners {
 
@@ -28,16 +30,26 @@ double DrivingPomdp::reward(double speed, int action, bool collided, bool goal) 
   return (speed - vmax) / vmax + (action != 1 ? params_.action_penalty : 0.0);
 }
 
+models::VehicleSweep DrivingPomdp::sweep(double arc, double distance) const {
+  const sim::Pose start = vehicle_pose(arc);
+  const sim::Pose end = vehicle_pose(arc + distance);
+  models::VehicleSweep v;
+  v.position = start.position;
+  v.heading = start.heading;
+  v.distance = distance;
+  v.turn = std::remainder(end.heading - start.heading, 2.0 * M_PI);
+  v.duration = scenario_.simulation.planner_period;
+  v.half_length = 0.5 * scenario_.vehicle.length;
+  v.half_width = 0.5 * scenario_.vehicle.width;
+  return v;
+}
+
 bool DrivingPomdp::collides(const State& s) const {
-  const sim::Pose pose = vehicle_pose(s.arc);
-  models::VehicleAgent va;
-  va.position = pose.position;
-  va.heading = pose.heading;
-  va.length = scenario_.vehicle.length;
-  va.width = scenario_.vehicle.width;
-  const models::Footprint footprint(va);
+  const models::VehicleSweep still = sweep(s.arc, 0.0);
   for (const auto& p : s.pedestrians) {
-    if (footprint.distance(p.position) < p.radius + params_.collision_margin) {
+    if (models::swept_contact(still, p.position, p.position, p.radius + params_.collision_margin,
+                              -std::numeric_limits<double>::infinity())
+            .overlapped()) {
       return true;
     }
   }
@@ -47,38 +59,38 @@ bool DrivingPomdp::collides(const State& s) const {
 bool DrivingPomdp::at_goal(const State& s) const { return s.arc >= goal_arc_; }
 
 StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
-  Rng rng(random);
+  // Two streams, so that the pedestrians' noise does not depend on the action taken.
+  Rng vehicle_rng(derive_seed(random, 1));
+  Rng crowd_rng(derive_seed(random, 2));
   const auto& veh = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
-  double speed = s.speed;
-  if (action != 1) {
-    speed += (action == 0 ? dv_ : -dv_);
-    if (veh.control_noise > 0) speed += rng.normal(0.0, veh.control_noise);
-    speed = std::clamp(speed, 0.0, veh.max_speed);
-  }
-  // Pedestrians react to the vehicle as it moves now.
+
+  // The world's order (one clock): pedestrians react to the vehicle as it moves now (v_t, the
+  // paper's eq. 10), then the vehicle and the pedestrians move together over the period.
   const sim::Pose pose = vehicle_pose(s.arc);
   models::VehicleAgent va;
   va.position = pose.position;
   va.heading = pose.heading;
-  va.velocity = speed * sim::Vec2(std::cos(pose.heading), std::sin(pose.heading));
+  va.velocity = s.speed * sim::Vec2(std::cos(pose.heading), std::sin(pose.heading));
   va.length = veh.length;
   va.width = veh.width;
   const std::size_t n = s.pedestrians.size();
   scratch.agents.resize(n);
+  scratch.starts.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Pedestrian& p = s.pedestrians[i];
     models::Agent& a = scratch.agents[i];
     a.position = p.position;
     a.velocity = p.velocity;
     a.radius = p.radius;
-    a.max_speed = 1.5;
+    a.max_speed = kPedestrianMaxSpeed;
     a.patience = p.patience;
     a.pref_velocity = p.intention < static_cast<int>(scenario_.goals.size())
                           ? models::preferred_velocity_toward(
                                 p.position, scenario_.goals[static_cast<std::size_t>(p.intention)],
                                 params_.pref_speed, period)
                           : sim::Vec2::Zero();
+    scratch.starts[i] = p.position;
   }
   scratch.updates.resize(n);
   if (n > 0) {
@@ -94,14 +106,26 @@ StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scrat
       // Walkers are less predictable than people standing still.
       const double sigma = params_.pedestrian_noise *
                            std::max(0.2, std::min(1.0, p.velocity.norm() / params_.pref_speed));
-      p.position += sim::Vec2(rng.normal(0.0, sigma), rng.normal(0.0, sigma));
+      p.position += sim::Vec2(crowd_rng.normal(0.0, sigma), crowd_rng.normal(0.0, sigma));
     }
   }
+  const double speed = sim::noisy_speed(
+      veh, sim::commanded_speed(veh, period, s.speed, speed_action(action)), vehicle_rng);
+  const models::VehicleSweep motion = sweep(s.arc, speed * period);
   s.speed = speed;
   s.arc += speed * period;
 
   StepOutcome out;
-  const bool hit = speed > scenario_.simulation.collision_speed && collides(s);
+  bool hit = false;
+  if (speed > scenario_.simulation.collision_speed) {
+    for (std::size_t i = 0; i < n && !hit; ++i) {
+      const Pedestrian& p = s.pedestrians[i];
+      hit = models::swept_contact(motion, scratch.starts[i], p.position,
+                                  p.radius + params_.collision_margin,
+                                  -std::numeric_limits<double>::infinity())
+                .overlapped();
+    }
+  }
   const bool goal = !hit && at_goal(s);
   out.reward = reward(speed, action, hit, goal);
   out.terminal = hit || goal;

@@ -3,10 +3,14 @@
 // State: the vehicle's arc length along its path and speed (its pose follows from the path), and
 // for each of the n nearest pedestrians (within `range`, at most `max_pedestrians`): position,
 // velocity, patience, intention (a goal index, or "stop"), radius.
-// Actions: 0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE: +-acceleration x period, clamped to
-// [0, v_max], plus Gaussian control noise.
-// Transition: pedestrians move by the planner's motion model (Pref-Vel or PORCA) toward their
-// intention at 1.2 m/s, seeing the vehicle as a non-reactive agent, plus Gaussian position noise.
+// Actions: 0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE: +-acceleration x period plus the vehicle's
+// Gaussian control noise on every action (the world's sim::noisy_speed), clamped to [0, v_max].
+// Transition, in the world's order (one clock): pedestrians choose their velocities by the
+// planner's motion model (Pref-Vel or PORCA) toward their intention at 1.2 m/s, seeing the
+// vehicle as a non-reactive agent at its current speed v_t (the paper's eq. 10); then the
+// vehicle moves at v_{t+1} and the pedestrians at their new velocities, plus Gaussian position
+// noise. A collision is the world's test, models::swept_contact: an overlap at any moment of the
+// step while the vehicle moves faster than simulation.collision_speed.
 // Reward (the paper's): collision -1000 (v^2 + 0.5) (terminal); goal 0 (terminal); otherwise
 // (v - v_max)/v_max per step and -0.1 for ACCELERATE or DECELERATE. Discount 0.95.
 // Observation: the vehicle's arc (0.5 m cells) and speed step, and each pedestrian's position in
@@ -17,11 +21,16 @@
 #include <vector>
 
 #include "models/motion_model.h"
+#include "models/swept_contact.h"
 #include "planners/pomdp/despot.h"
 #include "sim/path.h"
+#include "sim/planner_interface.h"
 #include "sim/scenario.h"
 
 namespace porca::planners {
+
+/// DESPOT's action indices in the paper's words: 0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE.
+inline sim::SpeedAction speed_action(int action) { return static_cast<sim::SpeedAction>(1 - action); }
 
 struct DrivingPomdpParams {
   int max_pedestrians = 20;       ///< n, [0, 100]: the paper's bound.
@@ -64,7 +73,10 @@ class DrivingPomdp {
     models::ModelWorkspace workspace;
     std::vector<models::Agent> agents;
     std::vector<models::AgentUpdate> updates;
+    std::vector<sim::Vec2> starts;  ///< Pedestrians' positions at the step's start.
   };
+  /// m/s: the pedestrians' speed limit inside the POMDP (models::Agent's default).
+  static constexpr double kPedestrianMaxSpeed = 1.5;
 
   DrivingPomdp(const sim::Scenario& scenario, const models::MotionModel& model,
                const sim::Path& path, const DrivingPomdpParams& params);
@@ -79,10 +91,14 @@ class DrivingPomdp {
   /// The reward of one step, for tests: speed after the step, the action, collided, at goal.
   double reward(double speed, int action, bool collided, bool at_goal) const;
   sim::Pose vehicle_pose(double arc) const;
+  /// A pedestrian overlaps the footprint (widened by collision_margin) now.
   bool collides(const State& s) const;
   bool at_goal(const State& s) const;
 
  private:
+  /// The footprint's motion over one period from `arc`, `distance` along the path.
+  models::VehicleSweep sweep(double arc, double distance) const;
+
   const sim::Scenario& scenario_;
   const models::MotionModel& model_;
   const sim::Path& path_;

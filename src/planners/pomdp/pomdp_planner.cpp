@@ -59,9 +59,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   stats_.lower = ds.lower;
   stats_.upper = ds.upper;
   sim::Command c;
-  c.action = a == 0 ? sim::SpeedAction::kAccelerate
-             : a == 2 ? sim::SpeedAction::kDecelerate
-                      : sim::SpeedAction::kMaintain;
+  c.action = speed_action(a);
   return c;
 }
 

@@ -1,0 +1,171 @@
+#include "models/swept_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "models/vehicle_footprint.h"
+
+namespace porca::models {
+
+namespace {
+
+/// m: while the vehicle turns, pieces of the step over which the pedestrian's position relative to
+/// the footprint moves at most this far. Smaller: each piece is straighter (its bend, the only
+/// source of a missed overlap, shrinks with the square); larger: fewer evaluations.
+constexpr double kResolution = 0.02;
+/// Bound on the pieces of one step (a pedestrian teleported by bad input must not hang a step).
+constexpr int kMaxPieces = 4096;
+/// Golden-section iterations per piece: the bracket shrinks to 0.618^48 ~ 1e-10 of the piece.
+constexpr int kGoldenIterations = 48;
+/// Bisection iterations for the first moment of overlap: 2^-40 ~ 1e-12 of the bracket.
+constexpr int kBisections = 40;
+
+/// The clearance g(t) of one pedestrian against the sweep.
+class Clearance {
+ public:
+  Clearance(const VehicleSweep& v, const Vec2& start, const Vec2& end, double radius)
+      : v_(v), start_(start), delta_(end - start), radius_(radius),
+        axis0_(std::cos(v.heading), std::sin(v.heading)), straight_(v.turn == 0.0) {}
+
+  bool straight() const { return straight_; }
+
+  /// An upper bound (m/s) on |dg/dt|: relative speed plus turn rate times the lever arm.
+  double rate_bound() const {
+    const double t = v_.duration;
+    const double lever = (start_ - v_.position).norm() + delta_.norm() + v_.distance;
+    return (delta_.norm() + v_.distance + std::fabs(v_.turn) * lever) / t;
+  }
+
+  double operator()(double t) const {
+    Vec2 centre, axis;
+    pose(t, centre, axis);
+    return Footprint(centre, axis, v_.half_length, v_.half_width).distance(point(t)) - radius_;
+  }
+
+  /// The pedestrian lies beyond the front edge at time t (see SweptContact::ahead).
+  bool ahead(double t) const {
+    Vec2 centre, axis;
+    pose(t, centre, axis);
+    const Vec2 d = point(t) - centre;
+    const Vec2 side = perp(axis);
+    const double a = std::clamp(dot(d, axis), -v_.half_length, v_.half_length);
+    const double b = std::clamp(dot(d, side), -v_.half_width, v_.half_width);
+    Vec2 n = d - (a * axis + b * side);  // from the footprint's nearest point
+    if (abs_sq(n) < 1e-12) n = d;        // centre inside the footprint
+    return dot(n, axis) > 0.0;
+  }
+
+ private:
+  Vec2 point(double t) const { return start_ + (t / v_.duration) * delta_; }
+  void pose(double t, Vec2& centre, Vec2& axis) const {
+    const double f = t / v_.duration;
+    if (straight_) {
+      centre = v_.position + arc_displacement(v_.heading, v_.distance * f, 0.0);
+      axis = axis0_;
+      return;
+    }
+    centre = v_.position + arc_displacement(v_.heading, v_.distance * f, v_.turn * f);
+    const double h = v_.heading + v_.turn * f;
+    axis = Vec2(std::cos(h), std::sin(h));
+  }
+
+  const VehicleSweep& v_;
+  Vec2 start_, delta_;
+  double radius_;
+  Vec2 axis0_;
+  bool straight_;
+};
+
+struct Minimum {
+  double t, g;
+};
+
+/// Golden-section search for the minimum of g on [a, b] (ga = g(a), gb = g(b) known); exact for a
+/// convex g. Returns the best point seen, ends included.
+Minimum golden_minimum(const Clearance& g, double a, double b, double ga, double gb) {
+  constexpr double kInvPhi = 0.6180339887498949;
+  Minimum best = ga <= gb ? Minimum{a, ga} : Minimum{b, gb};
+  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
+  double g1 = g(x1), g2 = g(x2);
+  for (int k = 0; k < kGoldenIterations; ++k) {
+    if (g1 < best.g) best = {x1, g1};
+    if (g2 < best.g) best = {x2, g2};
+    if (g1 <= g2) {
+      b = x2;
+      x2 = x1;
+      g2 = g1;
+      x1 = b - kInvPhi * (b - a);
+      g1 = g(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      g1 = g2;
+      x2 = a + kInvPhi * (b - a);
+      g2 = g(x2);
+    }
+  }
+  if (g1 < best.g) best = {x1, g1};
+  if (g2 < best.g) best = {x2, g2};
+  return best;
+}
+
+/// The first moment of overlap between `clear` (g >= 0) and `inside` (g < 0).
+double first_overlap_between(const Clearance& g, double clear, double inside) {
+  for (int k = 0; k < kBisections; ++k) {
+    const double mid = 0.5 * (clear + inside);
+    (g(mid) < 0.0 ? inside : clear) = mid;
+  }
+  return inside;
+}
+
+}  // namespace
+
+SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const Vec2& end,
+                           double radius, double resolve_below) {
+  const Clearance g(vehicle, start, end, radius);
+  const double duration = vehicle.duration;
+  SweptContact out;
+  double ga = g(0.0);
+  const double g_end = g(duration);
+  out.min_clearance = std::min(ga, g_end);
+  out.overlap_at_end = g_end < 0.0;
+  if (ga < 0.0) {
+    out.first_overlap = 0.0;
+    out.ahead = g.ahead(0.0);
+  }
+  const double rate = g.rate_bound();
+  const double total = rate * duration;  // the most the clearance can change in the step
+  const auto wanted = [&] {
+    // A piece is searched when it could hold the first overlap, or a clearance below both the
+    // best seen and the caller's interest.
+    return std::max(out.overlapped() ? -std::numeric_limits<double>::infinity() : 0.0,
+                    std::min(out.min_clearance, resolve_below));
+  };
+  if (0.5 * (ga + g_end - total) >= wanted()) return out;  // nothing in the step can matter
+  int pieces = 1;
+  if (!g.straight() && std::isfinite(total)) {
+    pieces = static_cast<int>(std::clamp(std::ceil(total / kResolution), 1.0,
+                                         static_cast<double>(kMaxPieces)));
+  }
+  double a = 0.0;
+  for (int k = 1; k <= pieces; ++k) {
+    const double b = k == pieces ? duration : duration * k / pieces;
+    const double gb = k == pieces ? g_end : g(b);
+    const double lower = 0.5 * (ga + gb - rate * (b - a));
+    if (lower < wanted() || !std::isfinite(lower)) {
+      const Minimum m = golden_minimum(g, a, b, ga, gb);
+      out.min_clearance = std::min(out.min_clearance, m.g);
+      if (!out.overlapped() && m.g < 0.0) {
+        out.first_overlap = ga < 0.0 ? a : first_overlap_between(g, a, m.t);
+        out.ahead = g.ahead(out.first_overlap);
+      }
+    }
+    if (out.overlapped() && resolve_below == -std::numeric_limits<double>::infinity()) break;
+    a = b;
+    ga = gb;
+  }
+  return out;
+}
+
+}  // namespace porca::models

@@ -1,0 +1,161 @@
+// The driving POMDP against the world it plans for: one clock (the same order of reactions and
+// moves), the same collision test, the same vehicle noise.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "models/model_registry.h"
+#include "planners/pomdp/driving_pomdp.h"
+#include "sim/vehicle.h"
+#include "sim/world.h"
+#include "sim_test_util.h"
+
+namespace porca::testing {
+namespace {
+
+using nlohmann::json;
+
+/// A sparse scene: four pedestrians near a vehicle already moving at 0.5 m/s, so that their
+/// reaction depends on which of its speeds they see; no noise anywhere.
+sim::Scenario sparse_scene(const std::string& model) {
+  json crowd = json::parse(R"({"noise": 0, "pedestrians": [
+    {"position": [2.6, 0.9], "velocity": [-0.8, 0.0], "intention": 0},
+    {"position": [3.2, -1.4], "velocity": [0.0, 0.9], "intention": 1},
+    {"position": [1.8, -1.3], "intention": "stop"},
+    {"position": [6.0, 2.5], "velocity": [-0.6, -0.6], "intention": 0}]})");
+  crowd["model"] = model;
+  json j = corridor_json(crowd);
+  j["vehicle"]["start_speed"] = 0.5;
+  return scenario_from(j);
+}
+
+class OneClock : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OneClock, ThePomdpsNoiseFreeStepIsTheWorldsStep) {
+  const sim::Scenario s = sparse_scene(GetParam());
+  const auto model = models::make_motion_model(GetParam(), s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams params;
+  params.pedestrian_noise = 0.0;
+  const planners::DrivingPomdp pomdp(s, *model, path, params);
+
+  sim::VehicleState start;
+  start.pose = s.vehicle.start;
+  start.speed = s.vehicle.start_speed;
+  Rng crowd_rng(1);
+  sim::World world(s, sim::generate_crowd(s, crowd_rng), start);
+
+  planners::DrivingPomdp::State state;
+  state.arc = 0.0;
+  state.speed = start.speed;
+  for (const auto& p : world.pedestrians()) {
+    planners::DrivingPomdp::Pedestrian q;
+    q.position = p.agent.position;
+    q.velocity = p.agent.velocity;
+    q.radius = p.agent.radius;
+    q.patience = p.agent.patience;
+    q.intention = p.intention == sim::kStopIntention ? static_cast<int>(s.goals.size()) : p.intention;
+    state.pedestrians.push_back(q);
+  }
+
+  for (const int action : {0, 1, 2}) {
+    planners::DrivingPomdp::State predicted = state;
+    planners::DrivingPomdp::Scratch scratch;
+    const auto outcome = pomdp.step(predicted, 1, action, scratch);
+    EXPECT_FALSE(outcome.terminal);
+
+    sim::World w(s, world.pedestrians(), start);
+    Rng world_rng(2);
+    const double speed = sim::commanded_speed(s.vehicle, s.simulation.planner_period, start.speed,
+                                              planners::speed_action(action));
+    w.step(speed, 0.0, path, world_rng);
+    EXPECT_NEAR(predicted.speed, w.vehicle().speed, 1e-12);
+    EXPECT_NEAR(predicted.arc, w.vehicle().pose.position.x(), 1e-12);
+    for (std::size_t i = 0; i < state.pedestrians.size(); ++i) {
+      const auto& truth = w.pedestrians()[i].agent;
+      EXPECT_NEAR((predicted.pedestrians[i].position - truth.position).norm(), 0.0, 1e-5)
+          << GetParam() << " action " << action << " pedestrian " << i;
+      EXPECT_NEAR((predicted.pedestrians[i].velocity - truth.velocity).norm(), 0.0, 1e-5)
+          << GetParam() << " action " << action << " pedestrian " << i;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, OneClock,
+                         ::testing::Values("porca", "orca", "pref-vel", "const-vel"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (auto& c : n) if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(DrivingPomdp, ThePedestriansDoNotSeeTheActionTheyReactTo) {
+  // Under PORCA a pedestrian beside the path reacts to the vehicle's current speed: its next
+  // position is the same whichever action the vehicle takes now.
+  const sim::Scenario s = sparse_scene("porca");
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  const planners::DrivingPomdp pomdp(s, *model, path, {});
+  planners::DrivingPomdp::State st;
+  st.speed = 0.5;
+  st.pedestrians = {{{2.0, 0.9}, {-0.5, 0}, 1.0, 0.3, 0}};
+  planners::DrivingPomdp::Scratch scratch;
+  auto a = st, d = st;
+  pomdp.step(a, 9, 0, scratch);
+  pomdp.step(d, 9, 2, scratch);
+  EXPECT_EQ(a.pedestrians[0].position, d.pedestrians[0].position);
+  EXPECT_GT(a.speed, d.speed);
+}
+
+TEST(DrivingPomdp, MaintainIsNoisyToo) {
+  json j = corridor_json(json::parse(R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})"));
+  j["vehicle"]["control_noise"] = 0.05;
+  j["vehicle"]["start_speed"] = 0.5;
+  const auto s = scenario_from(j);
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  const planners::DrivingPomdp pomdp(s, *model, path, {});
+  planners::DrivingPomdp::Scratch scratch;
+  double sum = 0, sum_sq = 0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    planners::DrivingPomdp::State st;
+    st.speed = 0.5;
+    pomdp.step(st, static_cast<std::uint64_t>(k), 1, scratch);
+    sum += st.speed - 0.5;
+    sum_sq += (st.speed - 0.5) * (st.speed - 0.5);
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.005);
+  EXPECT_NEAR(std::sqrt(sum_sq / n), 0.05, 0.005);
+}
+
+TEST(DrivingPomdp, ACrossingBetweenStepEndsIsACollision) {
+  // Relative to the vehicle (1 m/s), a pedestrian crosses its front-left corner at 2 m/s, 0.28 m
+  // from it: clear of the footprint at both ends of the step, 2 cm inside it half-way.
+  const auto s = scenario_from(corridor_json(json::parse(
+      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto model = models::make_motion_model("const-vel", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams params;
+  params.pedestrian_noise = 0.0;
+  const planners::DrivingPomdp pomdp(s, *model, path, params);
+  const double dt = s.simulation.planner_period;
+  const sim::Vec2 diagonal = sim::Vec2(1, 1).normalized(), across = sim::Vec2(-1, 1).normalized();
+  const sim::Vec2 velocity = 2.0 * across + sim::Vec2(1.0, 0.0);
+  const sim::Vec2 corner_mid(5.0 + 0.77 + 0.5 * dt, 0.435);
+  const sim::Vec2 start = corner_mid + 0.28 * diagonal - 0.5 * dt * velocity;
+  planners::DrivingPomdp::State st;
+  st.arc = 5.0;
+  st.speed = 1.0;
+  st.pedestrians = {{start, velocity, 1.0, 0.3, 0}};
+  EXPECT_FALSE(pomdp.collides(st));
+  planners::DrivingPomdp::Scratch scratch;
+  const auto out = pomdp.step(st, 1, 1, scratch);
+  EXPECT_FALSE(pomdp.collides(st));  // the end state alone shows nothing
+  EXPECT_TRUE(out.terminal);
+  EXPECT_LT(out.reward, -500.0);
+}
+
+}  // namespace
+}  // namespace porca::testing
