@@ -18,5 +18,6 @@ void add_path_commands(CLI::App& app);    // path
 void add_despot_bench_commands(CLI::App& app);  // despot-bench
 void add_bench_commands(CLI::App& app);  // bench, sweep, plot, check-regression
 void add_predict_commands(CLI::App& app);  // predict
+void add_belief_commands(CLI::App& app);   // belief-eval
 
 }  // namespace porca::cli

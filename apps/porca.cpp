@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   porca::cli::add_despot_bench_commands(app);
   porca::cli::add_bench_commands(app);
   porca::cli::add_predict_commands(app);
+  porca::cli::add_belief_commands(app);
 
   try {
     app.parse(argc, argv);

@@ -28,6 +28,7 @@ const std::vector<ParamInfo> kPomdpParams = {
     {"observation_cell", "m, (0, 10]; default 1"},
     {"collision_margin", "m, [0, 1]: closer to the footprint than this counts as a collision; default 0"},
     {"belief_sigma", "m/s, (0, 10]; default 0.5"},
+    {"belief_likelihood", "what an intention predicts in the belief update: pref-vel (walk straight to the goal) | model (the planner's motion model); default pref-vel"},
     {"motion_model", "the model inside the POMDP: porca | orca | pref-vel | const-vel; default by planner"},
 };
 }  // namespace
@@ -143,6 +144,9 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     p.collision_margin = params.number(name, "collision_margin", p.collision_margin, 0.0, 1.0);
     BeliefParams b;
     b.sigma = params.number(name, "belief_sigma", b.sigma, 1e-3, 10.0);
+    b.likelihood = params.choice(name, "belief_likelihood", "pref-vel", {"pref-vel", "model"}) == "model"
+                       ? Likelihood::kModel
+                       : Likelihood::kPrefVel;
     const auto& sc = context.scenario();
     const std::string model_name = params.choice(name, "motion_model", name == "pomdp-porca" ? "porca" : "pref-vel",
                                                  {"porca", "orca", "pref-vel", "const-vel"});

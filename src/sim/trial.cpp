@@ -208,6 +208,7 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
     append_step(*trace, true, world, SpeedAction::kMaintain, {}, {}, nullptr);
   }
 
+  if (options.on_step) options.on_step(world);
   std::vector<double> planning_ms;
   double trials_sum = 0.0;
   double speed = spec.start_speed;
@@ -256,6 +257,7 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
           cmd.steering ? std::clamp(*cmd.steering, -spec.max_steer, spec.max_steer)
                        : pure_pursuit_steering(spec, world.vehicle(), *path);
       const auto& hits = world.step(speed, steering, *path, world_rng);
+      if (options.on_step) options.on_step(world);
       r.collisions += static_cast<int>(hits.size());
       r.contacts += static_cast<int>(world.last_contacts().size());
       r.min_clearance_m = std::min(r.min_clearance_m, world.last_min_clearance());

@@ -20,6 +20,8 @@
 
 namespace porca::sim {
 
+class World;
+
 struct TrialResult {
   std::string scenario;
   std::string planner;
@@ -57,6 +59,9 @@ struct TrialOptions {
   std::function<std::shared_ptr<const Path>(const Pose& pose, const Path& current)> replan;
   /// When set, the whole trial is written here as JSON (see docs/SCENARIOS.md, "trace").
   std::string* trace = nullptr;
+  /// When set, called with the world once it is built and after every physics step: for
+  /// instruments that compare a planner's view with the hidden ground truth (bench/belief_eval).
+  std::function<void(const World&)> on_step;
 };
 
 /// Runs one trial. `path` is the initial path (the scenario's waypoints or a planned one).

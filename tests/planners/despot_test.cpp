@@ -7,6 +7,7 @@
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/driving_pomdp.h"
+#include "sim/input_error.h"
 #include "sim_test_util.h"
 
 namespace porca::testing {
@@ -164,6 +165,32 @@ TEST(Belief, ASteadyWalkerToGoalThreeIsRecognisedWithinTwoSeconds) {
     total += x;
   }
   EXPECT_NEAR(total, 1.0, 1e-12);
+}
+
+TEST(Belief, TheModelLikelihoodWithPrefVelInsideIsThePrefVelLikelihood) {
+  // Far from the goals, Pref-Vel predicts what the model-free likelihood assumes, so the two
+  // beliefs agree; under PORCA a pedestrian boxed in by others is predicted to stand whatever
+  // its goal, so its belief moves less.
+  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
+      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto pref = models::make_motion_model("pref-vel", s.crowd.params);
+  planners::BeliefParams with_model;
+  with_model.likelihood = planners::Likelihood::kModel;
+  planners::IntentionBelief free_belief(s.goals), model_belief(s, *pref, with_model);
+  sim::Observation obs;
+  const sim::Vec2 v(-0.9, 0.4);
+  for (int k = 0; k <= 6; ++k) {
+    obs.time = k / 3.0;
+    obs.vehicle = s.vehicle.start;
+    obs.pedestrians = {{1, sim::Vec2(8, 2) + obs.time * v, v, 0.3}, {2, {12, -3}, {0, 0}, 0.3}};
+    free_belief.update(obs);
+    model_belief.update(obs);
+  }
+  for (const int id : {1, 2}) {
+    const auto a = free_belief.distribution(id), b = model_belief.distribution(id);
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-12) << id << " " << i;
+  }
+  EXPECT_THROW(planners::IntentionBelief(s.goals, with_model), InputError);
 }
 
 TEST(Belief, StandingStillMeansStopAndTracksComeAndGo) {

@@ -1,31 +1,49 @@
-// The intention belief (the paper's §V-A, the belief tracker; ALGORITHMS.md §3): for each tracked
-// pedestrian, a distribution over the scenario's goals plus "stop".
+// The intention belief (the paper's §V-A, the belief tracker): for each tracked pedestrian, a
+// distribution over the scenario's goals plus "stop".
 //
 // Each new observation multiplies it by the likelihood of the observed motion under each
 // intention: a Gaussian on the difference between the observed velocity (displacement over the
-// elapsed time) and the velocity that intention predicts (pref_speed toward the goal, or zero for
-// "stop"), then mixes in a small uniform term so that no intention dies, and normalises.
+// elapsed time) and the velocity that intention predicts, then mixes in a small uniform term so
+// that no intention dies, and normalises. What an intention predicts is the likelihood's choice:
+//  - Likelihood::kPrefVel: walking straight at pref_speed toward the goal (slowing to arrive), or
+//    standing for "stop": the intention alone, whatever the surroundings.
+//  - Likelihood::kModel: the planner's own motion model run on the previous observation (all
+//    pedestrians, the vehicle at its speed then, the obstacles) with that intention: what the
+//    paper's reference [10] does, and what makes "stop" explain a person stepping aside for the
+//    vehicle under PORCA. One crowd step per intention and observation; in a model step each
+//    pedestrian's new velocity depends on its own intention and the others' current velocities
+//    only, so one step with everybody given intention g answers for every pedestrian at once.
+// docs/PLANNERS.md compares the two on the benchmark's crowds (porca belief-eval).
 // Pedestrians seen for the first time start uniform; those unseen for `forget_after` are dropped.
 #pragma once
 
 #include <unordered_map>
 #include <vector>
 
+#include "models/motion_model.h"
 #include "sim/planner_interface.h"
+#include "sim/scenario.h"
 
 namespace porca::planners {
+
+enum class Likelihood { kPrefVel, kModel };
 
 struct BeliefParams {
   double pref_speed = 1.2;     ///< m/s: the walking speed an intention predicts (the paper's).
   double sigma = 0.5;          ///< m/s, > 0: spread of observed velocities around the prediction.
   double uniform_mix = 0.01;   ///< [0, 1): weight of the uniform term after each update.
   double forget_after = 2.0;   ///< s: tracks unseen this long are dropped.
+  Likelihood likelihood = Likelihood::kPrefVel;
 };
 
 class IntentionBelief {
  public:
   /// `goals`: the intentions' goal points; the last intention index (goals.size()) is "stop".
+  /// Only Likelihood::kPrefVel (the model-free one) can be used this way.
   IntentionBelief(std::vector<sim::Vec2> goals, const BeliefParams& params = {});
+  /// Either likelihood; kModel runs `model` (which must outlive the belief) in `scenario`.
+  IntentionBelief(const sim::Scenario& scenario, const models::MotionModel& model,
+                  const BeliefParams& params);
 
   void update(const sim::Observation& obs);
 
@@ -42,9 +60,24 @@ class IntentionBelief {
     double time;
     std::vector<double> p;
   };
+  /// Per pedestrian of the previous observation and intention: the velocity the model predicts
+  /// (model_velocity_[intention * n + index]).
+  void predict_with_model(double dt);
+  void multiply(Track& t, const sim::Vec2& observed_velocity, double dt, int previous_index);
+
   std::vector<sim::Vec2> goals_;
   BeliefParams params_;
+  const sim::Scenario* scenario_ = nullptr;
+  const models::MotionModel* model_ = nullptr;
   std::unordered_map<int, Track> tracks_;
+  // kModel: the previous observation and the scratch of its crowd steps.
+  sim::Observation previous_;
+  bool has_previous_ = false;
+  std::unordered_map<int, int> previous_index_;  ///< id -> index in previous_.pedestrians.
+  std::vector<models::Agent> agents_;
+  std::vector<models::AgentUpdate> updates_;
+  std::vector<sim::Vec2> model_velocity_;
+  models::ModelWorkspace workspace_;
 };
 
 }  // namespace porca::planners

@@ -8,7 +8,7 @@ PomdpPlanner::PomdpPlanner(std::string name, const sim::Scenario& scenario,
                            std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
                            const DrivingPomdpParams& pomdp, const BeliefParams& belief)
     : name_(std::move(name)), scenario_(scenario), model_(std::move(model)),
-      despot_params_(despot), pomdp_params_(pomdp), belief_(scenario.goals, belief) {}
+      despot_params_(despot), pomdp_params_(pomdp), belief_(scenario, *model_, belief) {}
 
 sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   belief_.update(obs);

@@ -1,0 +1,40 @@
+// porca belief-eval: how well the POMDP planners' intention belief infers hidden goals.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "bench/belief_eval.h"
+#include "commands.h"
+#include "sim/crowd_file.h"
+#include "sim/input_error.h"
+
+namespace porca::cli {
+
+void add_belief_commands(CLI::App& app) {
+  auto c = std::make_shared<bench::BeliefEvalConfig>();
+  auto out = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
+  CLI::App* b = app.add_subcommand(
+      "belief-eval", "Probability the intention belief gives the true goals after 1, 2, 4 s (both likelihoods)");
+  b->add_option("--scenario", c->scenario, "Scenario name or file")->required();
+  b->add_option("--trials", c->trials, "Trials (default 300)");
+  b->add_option("--seed", c->seed, "Base seed (default 1)");
+  b->add_option("--horizons", c->horizons, "Seconds since the start, comma-separated (default 1,2,4)")->delimiter(',');
+  b->add_option("--model", c->model, "The planner's motion model for the model likelihood (default porca)");
+  b->add_option("--sigma", c->sigma, "Likelihood spread, m/s (default 0.5)");
+  b->add_option("--threads", c->threads, "Threads across trials (default: every core)");
+  b->add_option("--out", *out, "Also write the JSON here");
+  b->add_flag("--force", *force, "Overwrite --out if it exists");
+  b->callback([c, out, force] {
+    namespace fs = std::filesystem;
+    if (!out->empty() && fs::exists(*out) && !*force) {
+      throw InputError("--out " + *out + ": exists (use --force to overwrite it)");
+    }
+    const auto result = bench::evaluate_belief(*c);
+    if (!out->empty()) write_file_atomically(*out, result.dump(2) + "\n");
+    std::cout << result.dump() << "\n";
+  });
+}
+
+}  // namespace porca::cli

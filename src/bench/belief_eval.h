@@ -1,0 +1,31 @@
+// How well the intention belief infers the crowd's hidden goals (`porca belief-eval`): trials of
+// a scenario with the vehicle at its default speed (Const-Speed), the belief tracker of the POMDP
+// planners riding along with each likelihood (planners/pomdp/belief.h), and at each horizon the
+// probability it gives every pedestrian's true intention, against the world's ground truth.
+// docs/PLANNERS.md reports the figures.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace porca::bench {
+
+struct BeliefEvalConfig {
+  std::string scenario;                      ///< Name or file.
+  long long trials = 300;                    ///< >= 1.
+  std::uint64_t seed = 1;                    ///< Base seed (trial seeds as in porca bench).
+  std::vector<double> horizons = {1, 2, 4};  ///< s since the trial's start, each > 0.
+  std::string model = "porca";               ///< The planner's motion model (for "model").
+  double sigma = 0.5;                        ///< m/s: the likelihood's spread.
+  int threads = 0;                           ///< 0: every core.
+};
+
+/// {"scenario", "trials", "model", "likelihoods": [{"likelihood", "horizons": [{"t", "p_true":
+/// {value, ci95, n}, "top1": {value, ci95, count, of}}]}]}. Pedestrians count at a horizon when
+/// their intention then is still the one they started with. Throws InputError for bad input.
+nlohmann::json evaluate_belief(const BeliefEvalConfig& config);
+
+}  // namespace porca::bench
