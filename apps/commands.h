@@ -19,5 +19,6 @@ void add_despot_bench_commands(CLI::App& app);  // despot-bench
 void add_bench_commands(CLI::App& app);  // bench, sweep, plot, check-regression
 void add_predict_commands(CLI::App& app);  // predict
 void add_belief_commands(CLI::App& app);   // belief-eval
+void add_planner_bench_commands(CLI::App& app);  // planner-bench
 
 }  // namespace porca::cli

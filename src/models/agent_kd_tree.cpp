@@ -69,19 +69,24 @@ void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max
   out.entries.clear();
   if (max_neighbors <= 0 || items_.empty()) return;
   const auto k = static_cast<std::size_t>(max_neighbors);
-  if (items_.size() <= 2 * static_cast<std::size_t>(kMaxLeafSize)) {
-    // A small crowd (a POMDP's twenty pedestrians): one scan in leaf order beats the descent.
-    // Only exact distance ties could be ordered differently from the descent.
-    scan(position, self, range_sq, k, 0, items_.size(), out);
-    return;
-  }
+  // A small crowd (a POMDP's twenty pedestrians): one scan in leaf order beats the descent.
+  // Only exact distance ties could be ordered differently from the descent.
+  const bool small = items_.size() <= 2 * static_cast<std::size_t>(kMaxLeafSize);
+  const auto search = [&](double& range) {
+    if (small) {
+      scan(position, self, range, k, 0, items_.size(), out);
+    } else {
+      query_node(position, self, range, k, 0, out);
+    }
+  };
   if (hint_range_sq > 0.0 && hint_range_sq < range_sq) {
+    // Inside the hinted range fewer agents are inserted (and, in the tree, fewer nodes visited).
     double hinted = hint_range_sq;
-    query_node(position, self, hinted, k, 0, out);
+    search(hinted);
     if (out.entries.size() == k) return;
     out.entries.clear();
   }
-  query_node(position, self, range_sq, k, 0, out);
+  search(range_sq);
 }
 
 void AgentKdTree::scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,

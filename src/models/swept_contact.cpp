@@ -24,11 +24,8 @@ constexpr int kBisections = 40;
 /// The clearance g(t) of one pedestrian against the sweep.
 class Clearance {
  public:
-  Clearance(const VehicleSweep& v, const Vec2& start, const Vec2& end, double radius)
-      : v_(v), start_(start), delta_(end - start), radius_(radius),
-        axis0_(std::cos(v.heading), std::sin(v.heading)), straight_(v.turn == 0.0) {}
-
-  bool straight() const { return straight_; }
+  Clearance(const SweptFootprint& f, const Vec2& start, const Vec2& end, double radius)
+      : f_(f), v_(f.sweep()), start_(start), delta_(end - start), radius_(radius) {}
 
   /// An upper bound (m/s) on |dg/dt|: relative speed plus turn rate times the lever arm.
   double rate_bound() const {
@@ -39,14 +36,14 @@ class Clearance {
 
   double operator()(double t) const {
     Vec2 centre, axis;
-    pose(t, centre, axis);
+    f_.pose(t, centre, axis);
     return Footprint(centre, axis, v_.half_length, v_.half_width).distance(point(t)) - radius_;
   }
 
   /// The pedestrian lies beyond the front edge at time t (see SweptContact::ahead).
   bool ahead(double t) const {
     Vec2 centre, axis;
-    pose(t, centre, axis);
+    f_.pose(t, centre, axis);
     const Vec2 d = point(t) - centre;
     const Vec2 side = perp(axis);
     const double a = std::clamp(dot(d, axis), -v_.half_length, v_.half_length);
@@ -58,23 +55,11 @@ class Clearance {
 
  private:
   Vec2 point(double t) const { return start_ + (t / v_.duration) * delta_; }
-  void pose(double t, Vec2& centre, Vec2& axis) const {
-    const double f = t / v_.duration;
-    if (straight_) {
-      centre = v_.position + arc_displacement(v_.heading, v_.distance * f, 0.0);
-      axis = axis0_;
-      return;
-    }
-    centre = v_.position + arc_displacement(v_.heading, v_.distance * f, v_.turn * f);
-    const double h = v_.heading + v_.turn * f;
-    axis = Vec2(std::cos(h), std::sin(h));
-  }
 
+  const SweptFootprint& f_;
   const VehicleSweep& v_;
   Vec2 start_, delta_;
   double radius_;
-  Vec2 axis0_;
-  bool straight_;
 };
 
 struct Minimum {
@@ -121,10 +106,49 @@ double first_overlap_between(const Clearance& g, double clear, double inside) {
 
 }  // namespace
 
+SweptFootprint::SweptFootprint(const VehicleSweep& v)
+    : v_(v), straight_(v.turn == 0.0), axis0_(std::cos(v.heading), std::sin(v.heading)) {
+  centre0_ = v_.position;
+  if (straight_) {
+    centre1_ = v_.position + v_.distance * axis0_;
+    axis1_ = axis0_;
+  } else {
+    centre1_ = v_.position + arc_displacement(v_.heading, v_.distance, v_.turn);
+    axis1_ = Vec2(std::cos(v_.heading + v_.turn), std::sin(v_.heading + v_.turn));
+  }
+}
+
+void SweptFootprint::pose(double t, Vec2& centre, Vec2& axis) const {
+  if (t == 0.0) {
+    centre = centre0_;
+    axis = axis0_;
+    return;
+  }
+  if (t == v_.duration) {
+    centre = centre1_;
+    axis = axis1_;
+    return;
+  }
+  const double f = t / v_.duration;
+  if (straight_) {
+    centre = v_.position + (v_.distance * f) * axis0_;
+    axis = axis0_;
+    return;
+  }
+  centre = v_.position + arc_displacement(v_.heading, v_.distance * f, v_.turn * f);
+  const double h = v_.heading + v_.turn * f;
+  axis = Vec2(std::cos(h), std::sin(h));
+}
+
 SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const Vec2& end,
                            double radius, double resolve_below) {
-  const Clearance g(vehicle, start, end, radius);
-  const double duration = vehicle.duration;
+  return SweptFootprint(vehicle).contact(start, end, radius, resolve_below);
+}
+
+SweptContact SweptFootprint::contact(const Vec2& start, const Vec2& end, double radius,
+                                     double resolve_below) const {
+  const Clearance g(*this, start, end, radius);
+  const double duration = v_.duration;
   SweptContact out;
   double ga = g(0.0);
   const double g_end = g(duration);
@@ -144,7 +168,7 @@ SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const
   };
   if (0.5 * (ga + g_end - total) >= wanted()) return out;  // nothing in the step can matter
   int pieces = 1;
-  if (!g.straight() && std::isfinite(total)) {
+  if (!straight_ && std::isfinite(total)) {
     pieces = static_cast<int>(std::clamp(std::ceil(total / kResolution), 1.0,
                                          static_cast<double>(kMaxPieces)));
   }

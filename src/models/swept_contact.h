@@ -70,6 +70,22 @@ struct SweptContact {
   bool overlapped() const { return first_overlap >= 0.0; }
 };
 
+/// A sweep with its end poses resolved once, for the many pedestrians of one step.
+class SweptFootprint {
+ public:
+  explicit SweptFootprint(const VehicleSweep& sweep);
+  /// swept_contact() of one disc against this sweep.
+  SweptContact contact(const Vec2& start, const Vec2& end, double radius, double resolve_below) const;
+  const VehicleSweep& sweep() const { return v_; }
+  /// The footprint's centre and unit heading at time t in [0, duration].
+  void pose(double t, Vec2& centre, Vec2& axis) const;
+
+ private:
+  VehicleSweep v_;
+  bool straight_;
+  Vec2 axis0_, centre0_, centre1_, axis1_;
+};
+
 /// The contact of a disc moving from `start` to `end` (m) with radius `radius` against the
 /// footprint's sweep. `resolve_below` (m) bounds the work: a minimum clearance above it is not
 /// searched for (+infinity: always resolve it; 0: only overlaps matter; -infinity: only whether

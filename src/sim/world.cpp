@@ -249,13 +249,13 @@ void World::measure_contacts(const models::VehicleSweep& sweep, double speed) {
   new_collisions_.clear();
   contacts_.clear();
   const bool moving = speed > scenario_.simulation.collision_speed;
+  const models::SweptFootprint footprint(sweep);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
     const Pedestrian& p = pedestrians_[i];
     // Resolving each pedestrian's minimum only below the best so far keeps far ones at two
     // evaluations; the step's minimum is exact all the same.
-    const models::SweptContact c =
-        models::swept_contact(sweep, step_start_[i], p.agent.position, p.agent.radius, best);
+    const models::SweptContact c = footprint.contact(step_start_[i], p.agent.position, p.agent.radius, best);
     best = std::min(best, c.min_clearance);
     Episode& e = episodes_[i];
     if (!c.overlapped()) {

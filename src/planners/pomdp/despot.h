@@ -23,6 +23,9 @@
 // A Model provides: `State` (copyable), `Scratch` (per-thread memory), num_actions(), discount(),
 // step(State&, uint64_t random, int action, Scratch&) -> StepOutcome, upper_bound(const State&),
 // leaf_value(const State&) (value after a truncated rollout), default_action(const State&).
+// Optionally step_actions(const State&, uint64_t random, State* next, StepOutcome* out, Scratch&)
+// fills next[a], out[a] for every action at once, exactly as step() would: expansions use it to
+// share the work that does not depend on the action.
 //
 // All search state lives in a Despot object (one per search, or reused): no globals, no statics.
 // threads > 1 steps the particles of an expansion and runs their rollouts in parallel (OpenMP);
@@ -167,6 +170,8 @@ class Despot {
     states_.clear();
     scenario_of_.clear();
     weight_of_.clear();
+    rollouts_.clear();
+    reuse_from_.clear();
     max_depth_seen_ = 0;
     const double w = 1.0 / static_cast<double>(particles.size());
     VNode root;
@@ -174,6 +179,8 @@ class Despot {
       states_.push_back(particles[i]);
       scenario_of_.push_back(static_cast<int>(i));
       weight_of_.push_back(w);
+      rollouts_.emplace_back();
+      reuse_from_.push_back(-1);
       root.particles.push_back(static_cast<int>(i));
     }
     root.weight = 1.0;
@@ -199,18 +206,7 @@ class Despot {
 #pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
     for (std::size_t i = 0; i < n; ++i) {
       const int p = parts[i];
-      State s = states_[static_cast<std::size_t>(p)];
-      Scratch& sc = scratch(omp_get_thread_num());
-      double value = 0.0, discount = 1.0;
-      bool terminal = false;
-      for (int t = 0; t < remaining && !terminal; ++t) {
-        const int a = model_.default_action(s);
-        const StepOutcome o = model_.step(s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
-        value += discount * o.reward;
-        discount *= model_.discount();
-        terminal = o.terminal;
-      }
-      if (!terminal) value += discount * model_.leaf_value(s);
+      const double value = rollout(p, depth, remaining, scratch(omp_get_thread_num()));
       const double w = weight_of_[static_cast<std::size_t>(p)];
       rollout_value_[i] = w * gd * value;
       upper_value_[i] = w * gd * model_.upper_bound(states_[static_cast<std::size_t>(p)]);
@@ -225,23 +221,77 @@ class Despot {
     node.upper = at_limit || node.terminal ? lower : std::max(upper, lower);
   }
 
+  /// The default policy's discounted return from particle p (at `depth`) over `remaining` steps,
+  /// plus the leaf value if it did not end. A particle that reached its node by its parent's
+  /// default action starts where its parent's rollout was after one step (same state, same
+  /// streams: step k of its rollout is step k + 1 of the parent's), so only the steps beyond the
+  /// parent's are simulated; the sum is then formed in the same order as a fresh rollout's, so
+  /// the value is the same to the last bit.
+  double rollout(int p, int depth, int remaining, Scratch& sc) {
+    Rollout& r = rollouts_[static_cast<std::size_t>(p)];
+    const State& start = states_[static_cast<std::size_t>(p)];
+    r.first_action = model_.default_action(start);
+    r.rewards.clear();
+    r.terminal = false;
+    const int from = reuse_from_[static_cast<std::size_t>(p)];
+    const Rollout* parent = from >= 0 ? &rollouts_[static_cast<std::size_t>(from)] : nullptr;
+    if (parent && static_cast<int>(parent->rewards.size()) - 1 <= remaining &&
+        (!parent->terminal || parent->rewards.size() >= 2)) {
+      r.rewards.assign(parent->rewards.begin() + 1, parent->rewards.end());
+      r.terminal = parent->terminal;
+      r.last = parent->last;
+    } else {
+      r.last = start;
+    }
+    for (int t = static_cast<int>(r.rewards.size()); t < remaining && !r.terminal; ++t) {
+      const int a = model_.default_action(r.last);
+      const StepOutcome o = model_.step(r.last, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
+      r.rewards.push_back(o.reward);
+      r.terminal = o.terminal;
+    }
+    double value = 0.0, discount = 1.0;
+    for (const double reward : r.rewards) {
+      value += discount * reward;
+      discount *= model_.discount();
+    }
+    if (!r.terminal) value += discount * model_.leaf_value(r.last);
+    return value;
+  }
+
+  /// Steps every particle of node v under every action: next_states_ / outcomes_[i * A + a].
+  void step_all(const std::vector<int>& parts, int depth) {
+    const std::size_t n = parts.size();
+    const auto actions = static_cast<std::size_t>(model_.num_actions());
+    next_states_.resize(n * actions);
+    outcomes_.resize(n * actions);
+#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+      const int p = parts[i];
+      const State& from = states_[static_cast<std::size_t>(p)];
+      const std::uint64_t u = stream(scenario_of_[static_cast<std::size_t>(p)], depth);
+      Scratch& sc = scratch(omp_get_thread_num());
+      if constexpr (requires { model_.step_actions(from, u, &next_states_[0], &outcomes_[0], sc); }) {
+        // The model steps all actions at once (sharing what does not depend on the action);
+        // it must equal one step() per action.
+        model_.step_actions(from, u, &next_states_[i * actions], &outcomes_[i * actions], sc);
+      } else {
+        for (std::size_t a = 0; a < actions; ++a) {
+          next_states_[i * actions + a] = from;
+          outcomes_[i * actions + a] = model_.step(next_states_[i * actions + a], u, static_cast<int>(a), sc);
+        }
+      }
+    }
+  }
+
   void expand(int v) {
     const int depth = vnodes_[static_cast<std::size_t>(v)].depth;
     const std::vector<int> parts = vnodes_[static_cast<std::size_t>(v)].particles;
     const double gd = std::pow(model_.discount(), depth);
     const std::size_t n = parts.size();
     const int actions = model_.num_actions();
+    step_all(parts, depth);
     for (int a = 0; a < actions; ++a) {
-      // Step every particle (in parallel), then group by observation in particle order.
-      next_states_.resize(n);
-      outcomes_.resize(n);
-#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
-      for (std::size_t i = 0; i < n; ++i) {
-        const int p = parts[i];
-        next_states_[i] = states_[static_cast<std::size_t>(p)];
-        outcomes_[i] = model_.step(next_states_[i], stream(scenario_of_[static_cast<std::size_t>(p)], depth), a,
-                                   scratch(omp_get_thread_num()));
-      }
+      // Group this action's particles by observation, in particle order.
       QNode q;
       q.action = a;
       q.parent = v;
@@ -249,21 +299,25 @@ class Despot {
       std::unordered_map<std::uint64_t, int> by_obs;
       std::vector<int> order;  // new VNodes in creation order
       for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = i * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a);
         const int p = parts[i];
         const double w = weight_of_[static_cast<std::size_t>(p)];
-        q.reward += w * gd * outcomes_[i].reward;
+        q.reward += w * gd * outcomes_[k].reward;
         const int sp = static_cast<int>(states_.size());
-        states_.push_back(next_states_[i]);
+        states_.push_back(std::move(next_states_[k]));
         scenario_of_.push_back(scenario_of_[static_cast<std::size_t>(p)]);
         weight_of_.push_back(w);
+        rollouts_.emplace_back();
+        const Rollout& from = rollouts_[static_cast<std::size_t>(p)];
+        reuse_from_.push_back(a == from.first_action && !from.rewards.empty() ? p : -1);
         // Terminal particles go to their own child: nothing follows them.
-        const std::uint64_t key = outcomes_[i].terminal ? ~static_cast<std::uint64_t>(i) : outcomes_[i].observation;
+        const std::uint64_t key = outcomes_[k].terminal ? ~static_cast<std::uint64_t>(i) : outcomes_[k].observation;
         auto it = by_obs.find(key);
         if (it == by_obs.end()) {
           VNode child;
           child.depth = depth + 1;
           child.parent = qi;
-          child.terminal = outcomes_[i].terminal;
+          child.terminal = outcomes_[k].terminal;
           it = by_obs.emplace(key, static_cast<int>(vnodes_.size())).first;
           vnodes_.push_back(std::move(child));
           order.push_back(it->second);
@@ -276,8 +330,12 @@ class Despot {
       q.children = order;
       qnodes_.push_back(std::move(q));
       vnodes_[static_cast<std::size_t>(v)].children.push_back(qi);
+    }
+    // Bounds of the new nodes (their rollouts), once every action's particles are placed.
+    for (const int qi : vnodes_[static_cast<std::size_t>(v)].children) {
       double lower = qnodes_[static_cast<std::size_t>(qi)].reward, upper = lower;
-      for (const int c : order) {
+      const std::vector<int> children = qnodes_[static_cast<std::size_t>(qi)].children;
+      for (const int c : children) {
         init_bounds(c);
         lower += vnodes_[static_cast<std::size_t>(c)].lower;
         upper += vnodes_[static_cast<std::size_t>(c)].upper;
@@ -365,6 +423,16 @@ class Despot {
   std::vector<State> next_states_;
   std::vector<StepOutcome> outcomes_;
   std::vector<double> rollout_value_, upper_value_;
+  /// Per particle (indexed like states_): its default-policy rollout, kept so that a child
+  /// reached by the same first action can continue it (see rollout()).
+  struct Rollout {
+    int first_action = -1;
+    std::vector<double> rewards;  ///< Per step, undiscounted.
+    bool terminal = false;        ///< The last step ended the episode.
+    State last;                   ///< The state after the last step (unused when terminal).
+  };
+  std::vector<Rollout> rollouts_;
+  std::vector<int> reuse_from_;  ///< The parent particle whose rollout it continues, or -1.
   int max_depth_seen_ = 0;
 };
 

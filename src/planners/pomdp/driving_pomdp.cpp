@@ -58,15 +58,13 @@ bool DrivingPomdp::collides(const State& s) const {
 
 bool DrivingPomdp::at_goal(const State& s) const { return s.arc >= goal_arc_; }
 
-StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
-  // Two streams, so that the pedestrians' noise does not depend on the action taken.
-  Rng vehicle_rng(derive_seed(random, 1));
+void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scratch) const {
+  // Its own stream, so that the pedestrians' noise does not depend on the action taken.
   Rng crowd_rng(derive_seed(random, 2));
   const auto& veh = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
-
   // The world's order (one clock): pedestrians react to the vehicle as it moves now (v_t, the
-  // paper's eq. 10), then the vehicle and the pedestrians move together over the period.
+  // paper's eq. 10); the vehicle's move over the same period follows in move_vehicle().
   const sim::Pose pose = vehicle_pose(s.arc);
   models::VehicleAgent va;
   va.position = pose.position;
@@ -109,20 +107,26 @@ StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scrat
       p.position += sim::Vec2(crowd_rng.normal(0.0, sigma), crowd_rng.normal(0.0, sigma));
     }
   }
+}
+
+StepOutcome DrivingPomdp::move_vehicle(State& s, std::uint64_t random, int action,
+                                       const std::vector<sim::Vec2>& starts) const {
+  Rng vehicle_rng(derive_seed(random, 1));
+  const auto& veh = scenario_.vehicle;
+  const double period = scenario_.simulation.planner_period;
   const double speed = sim::noisy_speed(
       veh, sim::commanded_speed(veh, period, s.speed, speed_action(action)), vehicle_rng);
-  const models::VehicleSweep motion = sweep(s.arc, speed * period);
+  const models::SweptFootprint motion(sweep(s.arc, speed * period));
   s.speed = speed;
   s.arc += speed * period;
 
   StepOutcome out;
   bool hit = false;
   if (speed > scenario_.simulation.collision_speed) {
-    for (std::size_t i = 0; i < n && !hit; ++i) {
+    for (std::size_t i = 0; i < s.pedestrians.size() && !hit; ++i) {
       const Pedestrian& p = s.pedestrians[i];
-      hit = models::swept_contact(motion, scratch.starts[i], p.position,
-                                  p.radius + params_.collision_margin,
-                                  -std::numeric_limits<double>::infinity())
+      hit = motion.contact(starts[i], p.position, p.radius + params_.collision_margin,
+                           -std::numeric_limits<double>::infinity())
                 .overlapped();
     }
   }
@@ -138,6 +142,21 @@ StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scrat
   }
   out.observation = h;
   return out;
+}
+
+StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
+  move_pedestrians(s, random, scratch);
+  return move_vehicle(s, random, action, scratch.starts);
+}
+
+void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
+                                Scratch& scratch) const {
+  next[0] = s;
+  move_pedestrians(next[0], random, scratch);
+  for (int a = num_actions() - 1; a >= 0; --a) {
+    if (a > 0) next[a] = next[0];
+    out[a] = move_vehicle(next[a], random, a, scratch.starts);
+  }
 }
 
 double DrivingPomdp::upper_bound(const State& s) const {

@@ -84,6 +84,10 @@ class DrivingPomdp {
   int num_actions() const { return 3; }
   double discount() const { return params_.discount; }
   StepOutcome step(State& s, std::uint64_t random, int action, Scratch& scratch) const;
+  /// Every action from `s` at once: pedestrians react to the vehicle's current speed, so they
+  /// move the same under every action and are stepped once (next[a] equals step(s, a)).
+  void step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
+                    Scratch& scratch) const;
   double upper_bound(const State& s) const;
   double leaf_value(const State& s) const;
   int default_action(const State& s) const;
@@ -98,6 +102,11 @@ class DrivingPomdp {
  private:
   /// The footprint's motion over one period from `arc`, `distance` along the path.
   models::VehicleSweep sweep(double arc, double distance) const;
+  /// The two halves of a step: the pedestrians' (scratch.starts gets where they began), then the
+  /// vehicle's with the collision test, reward and observation.
+  void move_pedestrians(State& s, std::uint64_t random, Scratch& scratch) const;
+  StepOutcome move_vehicle(State& s, std::uint64_t random, int action,
+                           const std::vector<sim::Vec2>& starts) const;
 
   const sim::Scenario& scenario_;
   const models::MotionModel& model_;
