@@ -133,6 +133,7 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     d.xi = params.number(name, "xi", 0.95, 1e-9, 1.0);
     d.lambda = params.number(name, "lambda", 0.0, 0.0, 100.0);
     d.threads = static_cast<int>(params.integer(name, "threads", 1, 1, 64));
+    d.continue_rollouts = true;  // a PORCA step costs far more than a state copy
     if (d.max_trials == 0 && d.time_per_move <= 0.0) {
       throw InputError("--param " + name + ".time_per_move: must be > 0 when " + name + ".trials=0");
     }

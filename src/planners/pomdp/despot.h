@@ -63,6 +63,11 @@ struct DespotParams {
   double time_per_move = 1.0;      ///< s: the wall-clock budget when max_trials == 0.
   int rollout_depth = 90;          ///< Steps of a default-policy rollout, >= 0.
   int threads = 1;                 ///< OpenMP threads inside one search.
+  /// Keep every particle's rollout so that a child reached by the same first action continues
+  /// it instead of simulating it again (same values to the last bit). Costs a state and
+  /// rollout_depth rewards of memory per particle: it pays when a model step costs much more
+  /// than copying a state (the driving POMDP: about 30% fewer steps), not for RockSample.
+  bool continue_rollouts = false;
 };
 
 struct DespotStats {
@@ -167,20 +172,20 @@ class Despot {
     if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(static_cast<std::size_t>(threads));
     vnodes_.clear();
     qnodes_.clear();
-    states_.clear();
+    particles_used_ = 0;  // states_ and rollouts_ keep their slots (and their memory)
+    discount_pow_.resize(static_cast<std::size_t>(params_.max_depth) + 2);
+    for (std::size_t d = 0; d < discount_pow_.size(); ++d) {
+      discount_pow_[d] = std::pow(model_.discount(), static_cast<double>(d));
+    }
     scenario_of_.clear();
     weight_of_.clear();
-    rollouts_.clear();
     reuse_from_.clear();
     max_depth_seen_ = 0;
     const double w = 1.0 / static_cast<double>(particles.size());
     VNode root;
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      states_.push_back(particles[i]);
-      scenario_of_.push_back(static_cast<int>(i));
-      weight_of_.push_back(w);
-      rollouts_.emplace_back();
-      reuse_from_.push_back(-1);
+      State copy = particles[i];
+      new_particle(copy, static_cast<int>(i), w, -1);
       root.particles.push_back(static_cast<int>(i));
     }
     root.weight = 1.0;
@@ -198,7 +203,7 @@ class Despot {
     const std::size_t n = node.particles.size();
     rollout_value_.assign(n, 0.0);
     upper_value_.assign(n, 0.0);
-    const double gd = std::pow(model_.discount(), node.depth);
+    const double gd = discount_to(node.depth);
     const int remaining = std::max(0, std::min(params_.rollout_depth, params_.max_depth - node.depth));
     const std::vector<int>& parts = node.particles;
     const int depth = node.depth;
@@ -228,6 +233,7 @@ class Despot {
   /// parent's are simulated; the sum is then formed in the same order as a fresh rollout's, so
   /// the value is the same to the last bit.
   double rollout(int p, int depth, int remaining, Scratch& sc) {
+    if (!params_.continue_rollouts) return fresh_rollout(p, depth, remaining, sc);
     Rollout& r = rollouts_[static_cast<std::size_t>(p)];
     const State& start = states_[static_cast<std::size_t>(p)];
     r.first_action = model_.default_action(start);
@@ -258,6 +264,40 @@ class Despot {
     return value;
   }
 
+  /// gamma^depth (std::pow's value, from a table).
+  double discount_to(int depth) const {
+    const auto d = static_cast<std::size_t>(depth);
+    return d < discount_pow_.size() ? discount_pow_[d] : std::pow(model_.discount(), depth);
+  }
+
+  /// rollout() without keeping anything: the plain DESPOT rollout.
+  double fresh_rollout(int p, int depth, int remaining, Scratch& sc) const {
+    State s = states_[static_cast<std::size_t>(p)];
+    double value = 0.0, discount = 1.0;
+    bool terminal = false;
+    for (int t = 0; t < remaining && !terminal; ++t) {
+      const int a = model_.default_action(s);
+      const StepOutcome o = model_.step(s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
+      value += discount * o.reward;
+      discount *= model_.discount();
+      terminal = o.terminal;
+    }
+    if (!terminal) value += discount * model_.leaf_value(s);
+    return value;
+  }
+
+  /// A new particle slot holding `state` (swapped in: `state` gets the slot's old memory back).
+  int new_particle(State& state, int scenario, double weight, int reuse_from) {
+    const std::size_t k = particles_used_++;
+    if (k == states_.size()) states_.emplace_back();
+    if (params_.continue_rollouts && k == rollouts_.size()) rollouts_.emplace_back();
+    std::swap(states_[k], state);
+    scenario_of_.push_back(scenario);
+    weight_of_.push_back(weight);
+    reuse_from_.push_back(reuse_from);
+    return static_cast<int>(k);
+  }
+
   /// Steps every particle of node v under every action: next_states_ / outcomes_[i * A + a].
   void step_all(const std::vector<int>& parts, int depth) {
     const std::size_t n = parts.size();
@@ -285,8 +325,11 @@ class Despot {
 
   void expand(int v) {
     const int depth = vnodes_[static_cast<std::size_t>(v)].depth;
-    const std::vector<int> parts = vnodes_[static_cast<std::size_t>(v)].particles;
-    const double gd = std::pow(model_.discount(), depth);
+    // A copy: vnodes_ grows below. The member keeps its memory from expansion to expansion.
+    parts_.assign(vnodes_[static_cast<std::size_t>(v)].particles.begin(),
+                  vnodes_[static_cast<std::size_t>(v)].particles.end());
+    const std::vector<int>& parts = parts_;
+    const double gd = discount_to(depth);
     const std::size_t n = parts.size();
     const int actions = model_.num_actions();
     step_all(parts, depth);
@@ -296,33 +339,31 @@ class Despot {
       q.action = a;
       q.parent = v;
       const int qi = static_cast<int>(qnodes_.size());
-      std::unordered_map<std::uint64_t, int> by_obs;
+      children_by_observation_.reset(n);
       std::vector<int> order;  // new VNodes in creation order
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = i * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a);
         const int p = parts[i];
         const double w = weight_of_[static_cast<std::size_t>(p)];
         q.reward += w * gd * outcomes_[k].reward;
-        const int sp = static_cast<int>(states_.size());
-        states_.push_back(std::move(next_states_[k]));
-        scenario_of_.push_back(scenario_of_[static_cast<std::size_t>(p)]);
-        weight_of_.push_back(w);
-        rollouts_.emplace_back();
-        const Rollout& from = rollouts_[static_cast<std::size_t>(p)];
-        reuse_from_.push_back(a == from.first_action && !from.rewards.empty() ? p : -1);
+        const bool continues = params_.continue_rollouts &&
+                               a == rollouts_[static_cast<std::size_t>(p)].first_action &&
+                               !rollouts_[static_cast<std::size_t>(p)].rewards.empty();
+        const int sp = new_particle(next_states_[k], scenario_of_[static_cast<std::size_t>(p)], w,
+                                    continues ? p : -1);
         // Terminal particles go to their own child: nothing follows them.
         const std::uint64_t key = outcomes_[k].terminal ? ~static_cast<std::uint64_t>(i) : outcomes_[k].observation;
-        auto it = by_obs.find(key);
-        if (it == by_obs.end()) {
+        int& child_index = children_by_observation_.find_or_add(key);
+        if (child_index < 0) {
           VNode child;
           child.depth = depth + 1;
           child.parent = qi;
           child.terminal = outcomes_[k].terminal;
-          it = by_obs.emplace(key, static_cast<int>(vnodes_.size())).first;
+          child_index = static_cast<int>(vnodes_.size());
           vnodes_.push_back(std::move(child));
-          order.push_back(it->second);
+          order.push_back(child_index);
         }
-        VNode& c = vnodes_[static_cast<std::size_t>(it->second)];
+        VNode& c = vnodes_[static_cast<std::size_t>(child_index)];
         c.particles.push_back(sp);
         c.weight += w;
       }
@@ -334,8 +375,7 @@ class Despot {
     // Bounds of the new nodes (their rollouts), once every action's particles are placed.
     for (const int qi : vnodes_[static_cast<std::size_t>(v)].children) {
       double lower = qnodes_[static_cast<std::size_t>(qi)].reward, upper = lower;
-      const std::vector<int> children = qnodes_[static_cast<std::size_t>(qi)].children;
-      for (const int c : children) {
+      for (const int c : qnodes_[static_cast<std::size_t>(qi)].children) {  // init_bounds adds no node
         init_bounds(c);
         lower += vnodes_[static_cast<std::size_t>(c)].lower;
         upper += vnodes_[static_cast<std::size_t>(c)].upper;
@@ -416,13 +456,55 @@ class Despot {
   std::uint64_t seed_ = 0;
   std::vector<VNode> vnodes_;
   std::vector<QNode> qnodes_;
-  std::vector<State> states_;
+  std::vector<State> states_;  ///< The first particles_used_ are this search's.
+  std::size_t particles_used_ = 0;
   std::vector<int> scenario_of_;
   std::vector<double> weight_of_;
   std::vector<Scratch> scratch_;
   std::vector<State> next_states_;
   std::vector<StepOutcome> outcomes_;
   std::vector<double> rollout_value_, upper_value_;
+  std::vector<double> discount_pow_;
+  std::vector<int> parts_;  ///< expand()'s copy of the node's particles.
+  /// Observation -> child node of one action node, rebuilt per action of an expansion: open
+  /// addressing over a table that keeps its memory (an unordered_map allocated per expansion
+  /// was a fifth of RockSample's search).
+  class ObservationIndex {
+   public:
+    void reset(std::size_t n) {
+      std::size_t size = 8;
+      while (size < 2 * n) size *= 2;
+      if (keys_.size() < size) {
+        keys_.assign(size, 0);
+        values_.assign(size, -1);
+        stamps_.assign(size, 0);
+      }
+      mask_ = size - 1;
+      if (++stamp_ == 0) {  // wrapped: forget every entry for real
+        std::fill(stamps_.begin(), stamps_.end(), 0);
+        stamp_ = 1;
+      }
+    }
+    /// The child index stored for `key`, -1 (to be set by the caller) when new.
+    int& find_or_add(std::uint64_t key) {
+      std::size_t i = static_cast<std::size_t>(mix64(key)) & mask_;
+      while (stamps_[i] == stamp_ && keys_[i] != key) i = (i + 1) & mask_;
+      if (stamps_[i] != stamp_) {
+        stamps_[i] = stamp_;
+        keys_[i] = key;
+        values_[i] = -1;
+      }
+      return values_[i];
+    }
+
+   private:
+    std::vector<std::uint64_t> keys_;
+    std::vector<int> values_;
+    std::vector<std::uint32_t> stamps_;
+    std::uint32_t stamp_ = 0;
+    std::size_t mask_ = 0;
+  };
+  ObservationIndex children_by_observation_;
   /// Per particle (indexed like states_): its default-policy rollout, kept so that a child
   /// reached by the same first action can continue it (see rollout()).
   struct Rollout {
