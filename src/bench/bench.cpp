@@ -24,6 +24,7 @@
 #include "sim/rng.h"
 #include "sim/text_format.h"
 #include "sim/scenario.h"
+#include "sim/scenario_settings.h"
 
 #ifndef PORCA_SOURCE_DIR
 #define PORCA_SOURCE_DIR "."
@@ -125,10 +126,12 @@ nlohmann::json run_bench(const BenchConfig& c) {
     }
   }
   if (files.empty()) throw InputError("--scenarios: no scenario given");
+  std::vector<sim::ScenarioSetting> settings;
+  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
   std::vector<std::unique_ptr<sim::Scenario>> scenarios;
   std::set<std::string> names;
   for (const auto& f : files) {
-    scenarios.push_back(std::make_unique<sim::Scenario>(sim::load_scenario(f)));
+    scenarios.push_back(std::make_unique<sim::Scenario>(sim::load_scenario(f, settings)));
     if (!names.insert(scenarios.back()->name).second) {
       throw InputError("--scenarios: scenario '" + scenarios.back()->name + "' given twice");
     }
@@ -173,6 +176,10 @@ nlohmann::json run_bench(const BenchConfig& c) {
   config["seed"] = c.seed;
   config["params"] = params.values();
   config["const_speed_matched_to_pomdp_porca"] = match_speed;
+  if (!settings.empty()) {
+    config["set"] = nlohmann::json::array();
+    for (const auto& st : settings) config["set"].push_back(st.text());
+  }
   if (!c.extra.empty()) config["extra"] = c.extra;
 
   // Output directory.

@@ -21,6 +21,8 @@ struct BenchConfig {
   std::string out = "runs/bench";
   bool resume = false;
   std::vector<std::string> params;               ///< PLANNER.NAME=VALUE.
+  /// Scenario fields FIELD=VALUE applied to every scenario before validation (sim/scenario_settings.h).
+  std::vector<std::string> set;
   bool progress = true;
   /// For sweeps: a label written into the manifest and each trial line.
   nlohmann::json extra = nlohmann::json::object();

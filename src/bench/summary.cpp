@@ -93,13 +93,25 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
   return {{"rows", rows}};
 }
 
-std::string summary_csv(const nlohmann::json& summary) {
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string summary_csv(const nlohmann::json& summary, const std::vector<std::string>& axes) {
   const auto num = [](const nlohmann::json& v) -> std::string {
     if (v.is_null()) return "";
     if (v.is_number_integer()) return std::to_string(v.get<long long>());
     return format_double(v.get<double>());
   };
-  std::string out =
+  std::string out;
+  for (const auto& a : axes) out += csv_field(a) + ",";
+  out +=
       "scenario,planner,trials,successes,success_rate,success_rate_lo,success_rate_hi,"
       "collision_rate,collision_rate_lo,collision_rate_hi,travel_time_s,travel_time_s_lo,"
       "travel_time_s_hi,accel_decel,accel_decel_lo,accel_decel_hi,mean_speed,"
@@ -107,8 +119,14 @@ std::string summary_csv(const nlohmann::json& summary) {
       "planning_ms_p50_median,planning_ms_p95_median,planning_ms_max,despot_trials_per_decision,"
       "timeouts,realtime_factor_median,realtime_factor_min\n";
   for (const auto& r : summary.at("rows")) {
-    std::vector<std::string> f = {r["scenario"].get<std::string>(), r["planner"].get<std::string>(),
-                                  num(r["trials"]), num(r["successes"])};
+    std::vector<std::string> f;
+    for (const auto& a : axes) {
+      const auto& v = r.at("axes").at(a);
+      f.push_back(csv_field(v.is_string() ? v.get<std::string>() : v.dump()));
+    }
+    for (const char* key : {"scenario", "planner"}) f.push_back(csv_field(r[key].get<std::string>()));
+    f.push_back(num(r["trials"]));
+    f.push_back(num(r["successes"]));
     for (const char* m : {"success_rate", "collision_rate", "travel_time_s", "accel_decel"}) {
       f.push_back(num(r[m]["value"]));
       f.push_back(num(r[m]["ci95"][0]));

@@ -15,7 +15,11 @@ namespace porca::bench {
 nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
                          const std::vector<std::pair<std::string, std::string>>& order);
 
-/// The same rows, flat: one CSV line per row.
-std::string summary_csv(const nlohmann::json& summary);
+/// The same rows, flat: one CSV line per row (RFC 4180 quoting). `axes`: leading columns read from
+/// each row's "axes" object (a sweep's values).
+std::string summary_csv(const nlohmann::json& summary, const std::vector<std::string>& axes = {});
+
+/// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text);
 
 }  // namespace porca::bench

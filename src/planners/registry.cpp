@@ -14,8 +14,8 @@ namespace porca::planners {
 
 namespace {
 const std::vector<ParamInfo> kPomdpParams = {
-    {"scenarios", "K, [1, 100000]; default 30"},
-    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 50"},
+    {"scenarios", "K, [1, 100000]; default 100 (the paper's)"},
+    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 100"},
     {"time_per_move", "s, [0, 60]: wall-clock budget when trials = 0; default 0.3"},
     {"max_depth", "D, [1, 500]; default 90"},
     {"rollout_depth", "default-policy steps at a new node, [0, 500]; default 6"},
@@ -125,8 +125,8 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
   }
   if (name == "pomdp-porca" || name == "pomdp-pref-vel") {
     DespotParams d;
-    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 30, 1, 100000));
-    d.max_trials = params.integer(name, "trials", 50, 0, 10000000);
+    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 100, 1, 100000));
+    d.max_trials = params.integer(name, "trials", 100, 0, 10000000);
     d.time_per_move = params.number(name, "time_per_move", 0.3, 0.0, 60.0);
     d.max_depth = static_cast<int>(params.integer(name, "max_depth", 90, 1, 500));
     d.rollout_depth = static_cast<int>(params.integer(name, "rollout_depth", 6, 0, 500));

@@ -5,6 +5,7 @@ add_library(porca_sim STATIC
   json_reader.cpp
   path.cpp
   scenario.cpp
+  scenario_settings.cpp
   text_format.cpp
   trial.cpp
   world.cpp)

@@ -136,11 +136,23 @@ TEST(CheckRegressionCli, NamesTheFailingRow) {
   const auto ok = dir.write("ok.json", R"({"rows": [{"scenario": "oncoming_crowd", "planner": "reactive",
     "min_success_rate": 0.0, "max_collision_rate": 1.0}]})");
   EXPECT_EQ(run_porca("check-regression " + dir.file("b/summary.json") + " " + ok).status, 0);
+  // A regression is exit 3, naming the row; a bound outside [0, 1] is bad input, exit 2.
+  const auto regressed = dir.write("regressed.json", R"({"rows": [{"scenario": "oncoming_crowd",
+    "planner": "const-speed", "max_success_rate": 0.5}]})");
+  const auto r = run_porca("check-regression " + dir.file("b/summary.json") + " " + regressed);
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.err.find("oncoming_crowd/const-speed"), std::string::npos) << r.err;
   const auto bad = dir.write("bad.json", R"({"rows": [{"scenario": "oncoming_crowd", "planner": "const-speed",
     "min_success_rate": 1.01}]})");
-  const auto r = run_porca("check-regression " + dir.file("b/summary.json") + " " + bad);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("oncoming_crowd/const-speed"), std::string::npos) << r.err;
+  const auto b = run_porca("check-regression " + dir.file("b/summary.json") + " " + bad);
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("/rows/0/min_success_rate"), std::string::npos) << b.err;
+  for (const char* text : {R"({"rows": []})", R"({"rows": [{"scenario": "oncoming_crowd", "planner": "reactive",
+    "min_sucess_rate": 0.5}]})", R"({"rows": [{"scenario": 3, "planner": "reactive", "min_success_rate": 0.5}]})"}) {
+    const auto f = dir.write("odd.json", text);
+    const auto o = run_porca("check-regression " + dir.file("b/summary.json") + " " + f);
+    EXPECT_EQ(o.status, 2) << text << o.err;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,236 @@
+#include "bench/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "sim/crowd_file.h"
+#include "sim/input_error.h"
+
+namespace porca::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::pair<std::string, std::string>> kMetrics = {
+    {"success_rate", "Success rate"},
+    {"collision_rate", "Collision rate (successful trials)"},
+    {"travel_time_s", "Travel time, s (successful trials)"},
+    {"accel_decel", "ACCELERATE + DECELERATE actions (successful trials)"}};
+const char* kColors[] = {"#7f7f7f", "#ff7f0e", "#9467bd", "#2ca02c", "#d62728", "#1f77b4"};
+
+/// A metric of one row: value and interval, each possibly missing (no qualifying trial).
+struct Value {
+  std::optional<double> v, lo, hi;
+};
+
+/// Reads row[key] = {"value": number|null, "ci95": [number|null, number|null]}.
+Value metric(const nlohmann::json& row, const std::string& key, const std::string& where) {
+  const auto bad = [&](const std::string& what) {
+    return InputError(where + ": /" + key + ": " + what);
+  };
+  if (!row.contains(key) || !row[key].is_object()) throw bad("expected an object {value, ci95}");
+  const auto& m = row[key];
+  const auto number = [&](const nlohmann::json& x, const std::string& field) -> std::optional<double> {
+    if (x.is_null()) return std::nullopt;
+    if (!x.is_number()) throw bad(field + ": expected a number or null");
+    const double d = x.get<double>();
+    if (!std::isfinite(d)) throw bad(field + ": expected a finite number");
+    return d;
+  };
+  Value out;
+  if (!m.contains("value")) throw bad("missing value");
+  out.v = number(m["value"], "value");
+  if (m.contains("ci95")) {
+    if (!m["ci95"].is_array() || m["ci95"].size() != 2) throw bad("ci95: expected [lo, hi]");
+    out.lo = number(m["ci95"][0], "ci95/0");
+    out.hi = number(m["ci95"][1], "ci95/1");
+  }
+  return out;
+}
+
+std::string text_of(const nlohmann::json& row, const char* key, const std::string& where) {
+  if (!row.contains(key) || !row[key].is_string()) {
+    throw InputError(where + ": /" + key + ": expected a string");
+  }
+  return row[key].get<std::string>();
+}
+
+/// XML-escaped text.
+std::string esc(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+struct Canvas {
+  double W = 760, H = 380, left = 60, right = 20, bottom = 60, top = 40;
+  double ymax = 1.0;
+  double y(double v) const { return H - bottom - (H - bottom - top) * v / ymax; }
+  std::ostringstream svg;
+  void begin(const std::string& title) {
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+        << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg << "<text x=\"" << left << "\" y=\"22\" font-size=\"14\">" << esc(title) << "</text>\n";
+    for (int t = 0; t <= 4; ++t) {
+      const double v = ymax * t / 4;
+      svg << "<line x1=\"" << left << "\" x2=\"" << W - right << "\" y1=\"" << y(v) << "\" y2=\"" << y(v)
+          << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << y(v) + 4 << "\" text-anchor=\"end\">"
+          << (std::round(v * 100) / 100) << "</text>\n";
+    }
+  }
+  void interval(double x, const Value& m) {
+    if (!m.lo || !m.hi) return;
+    svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << y(*m.lo) << "\" y2=\"" << y(*m.hi)
+        << "\" stroke=\"black\"/><line x1=\"" << x - 3 << "\" x2=\"" << x + 3 << "\" y1=\"" << y(*m.hi)
+        << "\" y2=\"" << y(*m.hi) << "\" stroke=\"black\"/><line x1=\"" << x - 3 << "\" x2=\"" << x + 3
+        << "\" y1=\"" << y(*m.lo) << "\" y2=\"" << y(*m.lo) << "\" stroke=\"black\"/>\n";
+  }
+  void legend(const std::vector<std::string>& names) {
+    for (std::size_t pi = 0; pi < names.size(); ++pi) {
+      const double lx = left + 130.0 * static_cast<double>(pi);
+      svg << "<rect x=\"" << lx << "\" y=\"" << H - 22 << "\" width=\"10\" height=\"10\" fill=\"" << kColors[pi % 6]
+          << "\"/><text x=\"" << lx + 14 << "\" y=\"" << H - 13 << "\">" << esc(names[pi]) << "</text>\n";
+    }
+  }
+  void set_scale(const std::string& key, double data_max) {
+    ymax = key.find("rate") != std::string::npos ? 1.0 : (data_max > 0 ? data_max : 1.0);
+  }
+  void write(const fs::path& file) {
+    svg << "</svg>\n";
+    write_file_atomically(file.string(), svg.str());
+  }
+};
+
+void add_unique(std::vector<std::string>& v, const std::string& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+}  // namespace
+
+void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source) {
+  if (!summary.is_object() || !summary.contains("rows") || !summary["rows"].is_array()) {
+    throw InputError(source + ": expected {\"rows\": [...]} (a porca bench summary.json)");
+  }
+  const auto& rows = summary["rows"];
+  std::vector<std::string> planners, scen;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string where = source + ": /rows/" + std::to_string(i);
+    if (!rows[i].is_object()) throw InputError(where + ": expected an object");
+    add_unique(planners, text_of(rows[i], "planner", where));
+    add_unique(scen, text_of(rows[i], "scenario", where));
+    for (const auto& [key, title] : kMetrics) (void)metric(rows[i], key, where);
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir + ": cannot create the directory (" + ec.message() + ")");
+  for (const auto& [key, title] : kMetrics) {
+    Canvas c;
+    double data_max = 0.0;
+    for (const auto& r : rows) {
+      const Value m = metric(r, key, source);
+      data_max = std::max({data_max, m.v.value_or(0.0), m.hi.value_or(0.0)});
+    }
+    c.set_scale(key, data_max);
+    c.begin(title);
+    const double group = (c.W - c.left - c.right) / static_cast<double>(std::max<std::size_t>(1, scen.size()));
+    const double bar = group / (static_cast<double>(planners.size()) + 1.5);
+    for (std::size_t si = 0; si < scen.size(); ++si) {
+      const double gx = c.left + group * static_cast<double>(si);
+      c.svg << "<text x=\"" << gx + group / 2 << "\" y=\"" << c.H - c.bottom + 18 << "\" text-anchor=\"middle\">"
+            << esc(scen[si]) << "</text>\n";
+      for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+        for (const auto& r : rows) {
+          if (r["scenario"] != scen[si] || r["planner"] != planners[pi]) continue;
+          const Value m = metric(r, key, source);
+          const double x = gx + bar * (0.75 + static_cast<double>(pi));
+          if (!m.v) {
+            c.svg << "<text x=\"" << x + bar / 2 << "\" y=\"" << c.y(0) - 4 << "\" text-anchor=\"middle\">-</text>\n";
+            continue;
+          }
+          c.svg << "<rect x=\"" << x << "\" y=\"" << c.y(*m.v) << "\" width=\"" << bar * 0.9 << "\" height=\""
+                << c.y(0) - c.y(*m.v) << "\" fill=\"" << kColors[pi % 6] << "\"/>\n";
+          c.interval(x + bar * 0.45, m);
+        }
+      }
+    }
+    c.legend(planners);
+    c.write(fs::path(out_dir) / (key + ".svg"));
+  }
+}
+
+void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir) {
+  const auto& axis = sweep.at("axes").at(0);
+  const std::string name = axis.at("name");
+  std::vector<std::string> values;
+  for (const auto& v : axis.at("values")) values.push_back(v.get<std::string>());
+  // Numeric axes to scale.
+  std::vector<double> xs;
+  bool numeric = true;
+  for (const auto& v : values) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    numeric = numeric && end && *end == '\0' && std::isfinite(x);
+    xs.push_back(x);
+  }
+  if (!numeric) {
+    for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = static_cast<double>(i);
+  }
+  const double xmin = *std::min_element(xs.begin(), xs.end()), xmax = *std::max_element(xs.begin(), xs.end());
+  std::vector<std::string> planners;
+  for (const auto& r : sweep.at("rows")) add_unique(planners, r.at("planner").get<std::string>());
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  for (const auto& [key, title] : kMetrics) {
+    Canvas c;
+    double data_max = 0.0;
+    for (const auto& r : sweep["rows"]) {
+      const Value m = metric(r, key, "sweep.json");
+      data_max = std::max({data_max, m.v.value_or(0.0), m.hi.value_or(0.0)});
+    }
+    c.set_scale(key, data_max);
+    c.begin(title + " against " + name);
+    const auto x_of = [&](double x) {
+      const double span = xmax > xmin ? xmax - xmin : 1.0;
+      return c.left + 30 + (c.W - c.left - c.right - 60) * (x - xmin) / span;
+    };
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      c.svg << "<text x=\"" << x_of(xs[i]) << "\" y=\"" << c.H - c.bottom + 18 << "\" text-anchor=\"middle\">"
+            << esc(values[i]) << "</text>\n";
+    }
+    c.svg << "<text x=\"" << (c.W + c.left) / 2 << "\" y=\"" << c.H - c.bottom + 34 << "\" text-anchor=\"middle\">"
+          << esc(name) << "</text>\n";
+    for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+      std::string points;
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        for (const auto& r : sweep["rows"]) {
+          if (r["planner"] != planners[pi] || r["axes"][name] != values[i]) continue;
+          const Value m = metric(r, key, "sweep.json");
+          if (!m.v) continue;
+          const double x = x_of(xs[i]) + 3.0 * (static_cast<double>(pi) - 0.5 * static_cast<double>(planners.size()));
+          points += std::to_string(x) + "," + std::to_string(c.y(*m.v)) + " ";
+          c.svg << "<circle cx=\"" << x << "\" cy=\"" << c.y(*m.v) << "\" r=\"3\" fill=\"" << kColors[pi % 6] << "\"/>\n";
+          c.interval(x, m);
+        }
+      }
+      c.svg << "<polyline fill=\"none\" stroke=\"" << kColors[pi % 6] << "\" stroke-width=\"1.5\" points=\"" << points
+            << "\"/>\n";
+    }
+    c.legend(planners);
+    c.write(fs::path(out_dir) / (key + ".svg"));
+  }
+}
+
+}  // namespace porca::bench

@@ -1,0 +1,20 @@
+// SVG charts of benchmark results (`porca plot`, and the plots a sweep writes): no dependency,
+// one self-contained file per metric.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace porca::bench {
+
+/// One bar chart per Table II metric (a bar per scenario and planner, with its 95% interval), in
+/// out_dir/METRIC.svg. `source` names the summary in error messages; a summary that is not
+/// summary.json's shape is an InputError naming the field.
+void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source);
+
+/// For a sweep over one axis: one line chart per metric against the axis' values (numeric axes
+/// to scale, others evenly spaced), a line per planner with 95% intervals, in out_dir.
+void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir);
+
+}  // namespace porca::bench

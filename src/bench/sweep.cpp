@@ -1,0 +1,169 @@
+#include "bench/sweep.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#include "bench/bench.h"
+#include "bench/plot.h"
+#include "bench/summary.h"
+#include "planners/registry.h"
+#include "planners/trial_setup.h"
+#include "sim/crowd_file.h"
+#include "sim/input_error.h"
+#include "sim/scenario_settings.h"
+
+namespace porca::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Axis {
+  std::string name;  ///< PLANNER.NAME, or the scenario field.
+  bool scenario_field = false;
+  std::vector<std::string> values;
+};
+
+Axis parse_axis(const std::string& item, bool scenario_field, const std::vector<std::string>& planners) {
+  const std::string flag = scenario_field ? "--set" : "--param";
+  const auto eq = item.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 >= item.size()) {
+    throw InputError(flag + " '" + item + "': expected NAME=V1,V2,...");
+  }
+  Axis a;
+  a.scenario_field = scenario_field;
+  a.name = item.substr(0, eq);
+  if (!scenario_field && a.name.find('.') == std::string::npos) {
+    if (planners.size() != 1) {
+      throw InputError("--param '" + item + "': with several planners, name it PLANNER.NAME");
+    }
+    a.name = planners[0] + "." + a.name;
+  }
+  for (const auto& v : sim::split_values(item.substr(eq + 1))) {
+    if (v.empty()) throw InputError(flag + " '" + item + "': an empty value");
+    a.values.push_back(v);
+  }
+  std::set<std::string> seen;
+  for (const auto& v : a.values) {
+    if (!seen.insert(v).second) throw InputError(flag + " '" + item + "': value '" + v + "' given twice");
+  }
+  return a;
+}
+
+struct Combination {
+  std::vector<std::string> params;  ///< fixed + this combination's PLANNER.NAME=VALUE
+  std::vector<std::string> set;     ///< FIELD=VALUE
+  nlohmann::json axes = nlohmann::json::object();
+};
+
+std::vector<Combination> combinations(const std::vector<Axis>& axes, const std::vector<std::string>& fixed) {
+  std::vector<Combination> out;
+  std::vector<std::size_t> idx(axes.size(), 0);
+  while (true) {
+    Combination c;
+    c.params = fixed;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const std::string item = axes[a].name + "=" + axes[a].values[idx[a]];
+      (axes[a].scenario_field ? c.set : c.params).push_back(item);
+      c.axes[axes[a].name] = axes[a].values[idx[a]];
+    }
+    out.push_back(std::move(c));
+    // The last axis fastest.
+    std::size_t a = axes.size();
+    while (a > 0 && ++idx[a - 1] == axes[a - 1].values.size()) idx[--a] = 0;
+    if (a == 0) return out;
+  }
+}
+
+}  // namespace
+
+nlohmann::json run_sweep(const SweepConfig& c) {
+  if (c.planners.empty()) throw InputError("--planner: give at least one planner");
+  if (c.param_axes.empty() && c.set_axes.empty()) {
+    throw InputError("give at least one --param NAME=V1,V2,... or --set FIELD=V1,V2,...");
+  }
+  std::vector<Axis> axes;
+  std::set<std::string> names;
+  for (const auto& item : c.param_axes) axes.push_back(parse_axis(item, false, c.planners));
+  for (const auto& item : c.set_axes) axes.push_back(parse_axis(item, true, c.planners));
+  for (const auto& f : c.fixed) names.insert(f.substr(0, f.find('=')));
+  for (const auto& a : axes) {
+    if (!names.insert(a.name).second) {
+      throw InputError("'" + a.name + "' is swept twice (or swept and fixed): give each name once");
+    }
+  }
+  std::size_t total = 1;
+  for (const auto& a : axes) {
+    total *= a.values.size();
+    if (total > 10000) throw InputError("the sweep has more than 10000 combinations");
+  }
+  const auto combos = combinations(axes, c.fixed);
+
+  // Validate every combination (scenario fields, planner parameters) before the first trial.
+  const std::string file = sim::resolve_scenario_path(c.scenario);
+  for (const auto& combo : combos) {
+    std::vector<sim::ScenarioSetting> settings;
+    for (const auto& item : combo.set) settings.push_back(sim::parse_setting(item, "--set"));
+    const sim::Scenario s = sim::load_scenario(file, settings);
+    planners::PlannerParams params;
+    for (const auto& item : combo.params) params.add(item);
+    planners::validate_params(params);
+    const planners::ScenarioContext context(s);
+    for (const auto& p : c.planners) (void)planners::make_planner(p, context, params);
+  }
+
+  std::error_code ec;
+  if (!c.resume && fs::is_directory(c.out, ec) && !fs::is_empty(c.out, ec)) {
+    throw InputError("--out " + c.out + ": directory is not empty (use --resume to continue the sweep in it)");
+  }
+  nlohmann::json sweep;
+  sweep["scenario"] = c.scenario;
+  sweep["planners"] = c.planners;
+  sweep["trials"] = c.trials;
+  sweep["seed"] = c.seed;
+  sweep["fixed"] = c.fixed;
+  sweep["axes"] = nlohmann::json::array();
+  for (const auto& a : axes) {
+    sweep["axes"].push_back({{"name", a.name}, {"kind", a.scenario_field ? "set" : "param"}, {"values", a.values}});
+  }
+  sweep["rows"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    BenchConfig b;
+    b.scenarios = {file};
+    b.planners = c.planners;
+    b.trials = c.trials;
+    b.threads = c.threads;
+    b.seed = c.seed;
+    b.params = combos[k].params;
+    b.set = combos[k].set;
+    b.progress = c.progress;
+    b.extra = {{"sweep", combos[k].axes}};
+    b.out = (fs::path(c.out) / ("combo-" + std::to_string(k))).string();
+    b.resume = c.resume && fs::exists(fs::path(b.out) / "manifest.json", ec);
+    if (c.progress) std::cerr << "porca sweep: combination " << k + 1 << "/" << combos.size() << " " << combos[k].axes.dump() << "\n";
+    const auto summary = run_bench(b);
+    for (auto row : summary["rows"]) {
+      row["axes"] = combos[k].axes;
+      nlohmann::json params = nlohmann::json::object(), set = nlohmann::json::object();
+      for (const auto& a : axes) (a.scenario_field ? set : params)[a.name] = combos[k].axes[a.name];
+      row["params"] = params;
+      row["set"] = set;
+      sweep["rows"].push_back(row);
+    }
+  }
+  write_file_atomically((fs::path(c.out) / "sweep.json").string(), sweep.dump(2) + "\n");
+  write_file_atomically((fs::path(c.out) / "sweep.csv").string(), sweep_csv(sweep));
+  if (axes.size() == 1) plot_sweep(sweep, (fs::path(c.out) / "plots").string());
+  return sweep;
+}
+
+std::string sweep_csv(const nlohmann::json& sweep) {
+  std::vector<std::string> columns;
+  for (const auto& a : sweep.at("axes")) columns.push_back(a.at("name").get<std::string>());
+  return summary_csv(sweep, columns);
+}
+
+}  // namespace porca::bench
