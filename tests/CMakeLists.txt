@@ -44,3 +44,7 @@ target_compile_definitions(cli_tests PRIVATE
   PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(cli_tests porca)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# The world's contact counter against an independent replay of its traces (Python, no deps).
+add_test(NAME TraceReplay.ContactsAgreeWithAnIndependentReplay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/trace_replay_test.sh $<TARGET_FILE:porca>)
