@@ -32,7 +32,8 @@ const char* kIntentionColors[] = {"#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e",
 
 std::string intention_color(const nlohmann::json& intention) {
   if (intention.is_string()) return "#7f7f7f";  // stop
-  return kIntentionColors[intention.get<int>() % 8];
+  const long long k = intention.get<long long>();
+  return kIntentionColors[static_cast<std::size_t>(((k % 8) + 8) % 8)];
 }
 
 std::string speed_color(double speed, double max_speed) {
@@ -58,7 +59,7 @@ void render(const RenderOptions& o) {
   try {
     const auto& map = trace.at("map");
     const auto& b = map.at("bounds");
-    const double x0 = b[0][0], y0 = b[0][1], x1 = b[1][0], y1 = b[1][1];
+    const double x0 = b.at(0).at(0), y0 = b.at(0).at(1), x1 = b.at(1).at(0), y1 = b.at(1).at(1);
     const double k = o.scale;
     std::ostringstream svg;
     svg.precision(4);
@@ -71,24 +72,24 @@ void render(const RenderOptions& o) {
     svg << "<g transform=\"scale(1,-1)\">\n";
     for (const auto& poly : map.at("obstacles")) {
       svg << "<polygon fill=\"#888\" stroke=\"#444\" stroke-width=\"0.04\" points=\"";
-      for (const auto& v : poly) svg << v[0].get<double>() << "," << v[1].get<double>() << " ";
+      for (const auto& v : poly) svg << v.at(0).get<double>() << "," << v.at(1).get<double>() << " ";
       svg << "\"/>\n";
     }
     int gi = 0;
     for (const auto& g : map.at("goals")) {
-      svg << "<circle cx=\"" << g[0].get<double>() << "\" cy=\"" << g[1].get<double>()
+      svg << "<circle cx=\"" << g.at(0).get<double>() << "\" cy=\"" << g.at(1).get<double>()
           << "\" r=\"0.5\" fill=\"none\" stroke=\"" << kIntentionColors[gi % 8]
           << "\" stroke-width=\"0.12\"/>\n";
       ++gi;
     }
     auto draw_path = [&](const nlohmann::json& pts, const std::string& style) {
       std::vector<std::pair<double, double>> p;
-      for (const auto& v : pts) p.emplace_back(v[0].get<double>(), v[1].get<double>());
+      for (const auto& v : pts) p.emplace_back(v.at(0).get<double>(), v.at(1).get<double>());
       polyline(svg, p, style);
     };
     draw_path(trace.at("path"), "stroke=\"#444\" stroke-width=\"0.06\" stroke-dasharray=\"0.3,0.2\"");
     const auto& vg = map.at("vehicle").at("goal");
-    svg << "<circle cx=\"" << vg[0].get<double>() << "\" cy=\"" << vg[1].get<double>() << "\" r=\""
+    svg << "<circle cx=\"" << vg.at(0).get<double>() << "\" cy=\"" << vg.at(1).get<double>() << "\" r=\""
         << map.at("vehicle").at("goal_tolerance").get<double>()
         << "\" fill=\"#d62728\" fill-opacity=\"0.15\" stroke=\"#d62728\" stroke-width=\"0.05\"/>\n";
 
@@ -102,15 +103,15 @@ void render(const RenderOptions& o) {
     const int stride = std::max<int>(1, static_cast<int>(steps.size() / 600));
     for (std::size_t s = 0; s < steps.size(); s += static_cast<std::size_t>(stride)) {
       for (const auto& p : steps[s].at("pedestrians")) {
-        const int id = p[0].get<int>();
-        const std::string color = intention_color(p[5]);
+        const int id = p.at(0).get<int>();
+        const std::string color = intention_color(p.at(5));
         auto& t = trail[id];
         if (trail_color.count(id) && trail_color[id] != color) {
           polyline(trails, t, "stroke=\"" + trail_color[id] + "\" stroke-width=\"0.05\" stroke-opacity=\"0.6\"");
           t.erase(t.begin(), t.end() - 1);
         }
         trail_color[id] = color;
-        t.emplace_back(p[1].get<double>(), p[2].get<double>());
+        t.emplace_back(p.at(1).get<double>(), p.at(2).get<double>());
       }
     }
     for (const auto& [id, t] : trail) {
@@ -120,8 +121,8 @@ void render(const RenderOptions& o) {
     // Final pedestrian positions.
     if (!steps.empty()) {
       for (const auto& p : steps.back().at("pedestrians")) {
-        svg << "<circle cx=\"" << p[1].get<double>() << "\" cy=\"" << p[2].get<double>()
-            << "\" r=\"0.3\" fill=\"" << intention_color(p[5]) << "\" fill-opacity=\"0.5\"/>\n";
+        svg << "<circle cx=\"" << p.at(1).get<double>() << "\" cy=\"" << p.at(2).get<double>()
+            << "\" r=\"0.3\" fill=\"" << intention_color(p.at(5)) << "\" fill-opacity=\"0.5\"/>\n";
       }
     }
     // Vehicle footprints at intervals, coloured by speed.
@@ -147,8 +148,8 @@ void render(const RenderOptions& o) {
       }
       for (const auto& c : st.at("collisions")) {
         for (const auto& p : st.at("pedestrians")) {
-          if (p[0] == c) {
-            const double px = p[1], py = p[2];
+          if (p.at(0) == c) {
+            const double px = p.at(1), py = p.at(2);
             svg << "<path d=\"M" << px - 0.4 << "," << py - 0.4 << " L" << px + 0.4 << ","
                 << py + 0.4 << " M" << px - 0.4 << "," << py + 0.4 << " L" << px + 0.4 << ","
                 << py - 0.4 << "\" stroke=\"#d62728\" stroke-width=\"0.12\"/>\n";

@@ -1,5 +1,7 @@
 #include "sim/crowd_file.h"
 
+#include "sim/json_reader.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -154,14 +156,9 @@ void validate_polygon(const models::Polygon& polygon, const std::string& where) 
 }
 
 std::vector<models::Polygon> read_obstacles_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the obstacles file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": invalid JSON: " + e.what());
-  }
+  std::ifstream probe(path);
+  if (!probe) throw InputError(path + ": cannot open the obstacles file");
+  const nlohmann::json doc = read_json_file(path);
   if (!doc.is_object() || !doc.contains("obstacles")) {
     throw InputError(path + ": expected an object {\"obstacles\": [...]}");
   }

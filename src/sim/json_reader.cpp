@@ -9,34 +9,52 @@
 
 namespace porca {
 
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
+nlohmann::json parse_json_text(const std::string& text, const std::string& name) {
   try {
-    return nlohmann::json::parse(text.str());
+    // The depth limit keeps every later walk over the document (and its error messages) from
+    // recursing without bound on a hostile file.
+    return nlohmann::json::parse(text, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+      if (depth > kMaxJsonDepth) {
+        throw InputError(name + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels (no porca file needs more than a few)");
+      }
+      return true;
+    });
   } catch (const nlohmann::json::parse_error& e) {
     // Turn the byte offset into a line and column.
-    const std::string s = text.str();
     std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, s.size()) && i + 1 < e.byte; ++i) {
-      if (s[i] == '\n') {
+    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()) && i + 1 < e.byte; ++i) {
+      if (text[i] == '\n') {
         ++line;
         col = 1;
       } else {
         ++col;
       }
     }
-    throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                     ": not valid JSON");
+    throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": not valid JSON");
+  } catch (const nlohmann::json::exception& e) {
+    // out_of_range: a number beyond double range (1e400), and the like.
+    std::string what = e.what();
+    if (what.size() > 120) what = what.substr(0, 117) + "...";
+    throw InputError(name + ": not usable JSON (" + what + ")");
   }
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_json_text(text.str(), path);
 }
 
 JsonValue::JsonValue(const nlohmann::json& value, std::string file, std::string path)
     : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
 
 std::string JsonValue::describe() const {
+  // Containers by their shape (dumping one would walk all of it), scalars as written.
+  if (value_->is_object()) return "{...} (an object with " + std::to_string(value_->size()) + " keys)";
+  if (value_->is_array()) return "[...] (an array of " + std::to_string(value_->size()) + ")";
   std::string s = value_->dump();
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
@@ -170,7 +188,9 @@ models::Vec2 JsonValue::point() const {
   }
   const double x = (*value_)[0].get<double>();
   const double y = (*value_)[1].get<double>();
-  if (!std::isfinite(x) || !std::isfinite(y)) fail("a point [x, y] of two finite numbers (m)");
+  if (!(std::fabs(x) <= kMaxCoordinate && std::fabs(y) <= kMaxCoordinate)) {
+    fail("a point [x, y] with both coordinates in [-10000, 10000] m");
+  }
   return {x, y};
 }
 

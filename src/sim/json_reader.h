@@ -16,8 +16,18 @@
 
 namespace porca {
 
-/// Parses a whole JSON file; a syntax error names the file, line and column.
+/// m: the largest coordinate a point may have. The world is single precision inside Box2D, whose
+/// resolution at 10 km is already 1 mm; beyond, positions (and its assertions) fall apart.
+inline constexpr double kMaxCoordinate = 1e4;
+
+/// Deeper nesting than this is rejected while parsing.
+inline constexpr int kMaxJsonDepth = 64;
+
+/// Parses a whole JSON file; a syntax error names the file, line and column; nesting deeper than
+/// kMaxJsonDepth and numbers beyond double range are InputErrors too.
 nlohmann::json read_json_file(const std::string& path);
+/// The same for text already read (`name` names it in messages).
+nlohmann::json parse_json_text(const std::string& text, const std::string& name);
 
 /// A view of one JSON value at a path. Objects remember which keys were read; finish() rejects
 /// the rest (typos are errors, not silently ignored).
@@ -52,7 +62,7 @@ class JsonValue {
   bool boolean() const;
   std::string string() const;
   std::string one_of(const std::vector<std::string>& choices) const;
-  models::Vec2 point() const;  ///< [x, y], finite.
+  models::Vec2 point() const;  ///< [x, y], each coordinate in [-kMaxCoordinate, kMaxCoordinate].
 
   // Object fields with defaults.
   double number_or(const std::string& key, double fallback, double lo, double hi);

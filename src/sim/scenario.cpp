@@ -128,6 +128,10 @@ PedestrianSpec read_pedestrian(JsonValue v, int goal_count) {
   p.radius = v.positive_or("radius", p.radius, 2.0);
   p.max_speed = v.positive_or("max_speed", p.max_speed, 5.0);
   p.pref_speed = v.number_or("pref_speed", std::min(p.pref_speed, p.max_speed), 0.0, p.max_speed);
+  if (p.velocity.norm() > p.max_speed) {
+    v.at("velocity").fail("a velocity no faster than the pedestrian's max_speed (" +
+                          std::to_string(p.max_speed) + " m/s)");
+  }
   v.finish();
   return p;
 }
@@ -202,6 +206,78 @@ void check_vehicle_start(const Scenario& s, const std::string& file) {
     if (models::distance_to_footprint(va, p.position) < p.radius) {
       throw InputError(file + ": /crowd/pedestrians/" + std::to_string(i) +
                        "/position: the vehicle starts in collision with this pedestrian");
+    }
+  }
+}
+
+/// Does the vehicle's rectangle at `center` with unit heading `axis` overlap the polygon?
+bool footprint_overlaps(const VehicleSpec& veh, const Vec2& center, const Vec2& axis,
+                        const models::Polygon& poly) {
+  models::VehicleAgent va;
+  va.position = center;
+  va.heading = std::atan2(axis.y(), axis.x());
+  va.length = veh.length;
+  va.width = veh.width;
+  const models::Footprint f(va);
+  const Vec2 side = models::perp(axis);
+  // A polygon vertex inside the rectangle, a rectangle corner inside the polygon, or crossing edges.
+  for (const auto& p : poly) {
+    if (f.distance(p) <= 0.0) return true;
+  }
+  Vec2 corners[4];
+  int k = 0;
+  for (const double a : {-1.0, 1.0}) {
+    for (const double b : {-1.0, 1.0}) corners[k++] = center + a * 0.5 * veh.length * axis + a * b * 0.5 * veh.width * side;
+  }
+  if (inside_any_obstacle({poly}, center)) return true;
+  for (const auto& c : corners) {
+    if (inside_any_obstacle({poly}, c)) return true;
+  }
+  const auto cross = [](const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    const double d1 = models::det(b - a, c - a), d2 = models::det(b - a, d - a);
+    const double d3 = models::det(d - c, a - c), d4 = models::det(d - c, b - c);
+    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+  };
+  for (int i = 0; i < 4; ++i) {
+    for (std::size_t j = 0; j < poly.size(); ++j) {
+      if (cross(corners[i], corners[(i + 1) % 4], poly[j], poly[(j + 1) % poly.size()])) return true;
+    }
+  }
+  return false;
+}
+
+/// A waypoint route must be drivable: it ends where the vehicle counts as arrived, and the
+/// footprint, carried along it every 5 cm with its heading, stays inside the bounds and off every
+/// obstacle (otherwise the vehicle would drive through a wall and "reach" its goal).
+void check_waypoint_route(const Scenario& s, const std::string& file) {
+  const auto& w = s.path.waypoints;
+  if ((w.back() - s.vehicle.goal).norm() > s.vehicle.goal_tolerance) {
+    throw InputError(file + ": /path/waypoints: the route ends at (" + std::to_string(w.back().x()) + ", " +
+                     std::to_string(w.back().y()) + "), farther than /vehicle/goal_tolerance from /vehicle/goal");
+  }
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const Vec2 d = w[i + 1] - w[i];
+    const double len = d.norm();
+    if (len < 1e-9) continue;
+    const Vec2 axis = d / len;
+    const int n = static_cast<int>(std::ceil(len / 0.05));
+    if (n > 1000000) {
+      throw InputError(file + ": /path/waypoints/" + std::to_string(i) + ": a segment longer than 50 km");
+    }
+    for (int k = 0; k <= n; ++k) {
+      const Vec2 c = w[i] + (len * k / n) * axis;
+      for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
+        if (footprint_overlaps(s.vehicle, c, axis, s.obstacles[o])) {
+          throw InputError(file + ": /path/waypoints/" + std::to_string(i) + ": the vehicle's footprint on the segment to waypoint " +
+                           std::to_string(i + 1) + " hits /world/obstacles/" + std::to_string(o) + " near (" +
+                           std::to_string(c.x()) + ", " + std::to_string(c.y()) + ")");
+        }
+      }
+      if (!s.bounds.contains(c)) {
+        throw InputError(file + ": /path/waypoints/" + std::to_string(i) + ": the segment to waypoint " +
+                         std::to_string(i + 1) + " leaves /world/bounds near (" + std::to_string(c.x()) + ", " +
+                         std::to_string(c.y()) + ")");
+      }
     }
   }
 }
@@ -304,16 +380,24 @@ Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
   }
 
   if (auto sim = root.find("simulation")) {
-    s.simulation.planner_period = sim->positive_or("planner_period", s.simulation.planner_period, 10.0);
+    s.simulation.planner_period = sim->number_or("planner_period", s.simulation.planner_period, 0.01, 10.0);
     s.simulation.substeps = static_cast<int>(sim->integer_or("substeps", s.simulation.substeps, 1, 100));
     s.simulation.time_limit = sim->positive_or("time_limit", s.simulation.time_limit, 1e6);
     s.simulation.collision_speed =
         sim->number_or("collision_speed", s.simulation.collision_speed, 0.0, 10.0);
+    // A trial must end: at most kMaxTrialSteps physics steps.
+    const double steps = s.simulation.time_limit / s.simulation.physics_dt();
+    if (steps > kMaxTrialSteps) {
+      sim->at("time_limit").fail("a time limit of at most " + std::to_string(kMaxTrialSteps) +
+                                 " physics steps (planner_period / substeps each); this one is " +
+                                 std::to_string(static_cast<long long>(steps)) + " steps");
+    }
     sim->finish();
   }
   root.finish();
 
   check_vehicle_start(s, file);
+  if (!s.path.plan) check_waypoint_route(s, file);
 
   s.obstacle_set = std::make_shared<const models::ObstacleSet>(s.obstacles);
   s.crowd_model = models::make_motion_model(s.crowd.model, s.crowd.params);

@@ -30,6 +30,10 @@ struct Pose {
   double heading = 0.0;          ///< rad, counter-clockwise from +x.
 };
 
+/// The most physics steps one trial may take (time_limit / physics_dt): a bound that makes every
+/// trial end in a few minutes of wall time at worst (the paper's 360 s at 1/3 s is 1,080).
+inline constexpr long long kMaxTrialSteps = 1000000;
+
 /// The intention "stop": preferred velocity zero (paper §V-B4).
 inline constexpr int kStopIntention = -1;
 

@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"PvxWithoutPvy", "id,x,y,vx,vy,radius,max_speed,goal_x,goal_y,pref_speed,pvx\n", "", "pvy"},
         BadInput{"PolygonTwoVertices", std::string(kHeader) + kGood, R"({"obstacles": [[[0,0],[1,0]]]})", "/obstacles/0: polygon has 2 vertices"},
         BadInput{"PolygonClockwise", std::string(kHeader) + kGood, R"({"obstacles": [[[0,0],[0,1],[1,1],[1,0]]]})", "clockwise"},
-        BadInput{"ObstaclesNotJson", std::string(kHeader) + kGood, "{oops", "invalid JSON"},
+        BadInput{"ObstaclesNotJson", std::string(kHeader) + kGood, "{oops", "1:2: not valid JSON"},
         BadInput{"ObstacleVertexNotPair", std::string(kHeader) + kGood, R"({"obstacles": [[[0,0],[1,0],[1]]]})", "/obstacles/0/2"}),
     [](const ::testing::TestParamInfo<BadInput>& p) { return std::string(p.param.name); });
 

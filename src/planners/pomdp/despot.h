@@ -68,6 +68,9 @@ struct DespotParams {
   /// rollout_depth rewards of memory per particle: it pays when a model step costs much more
   /// than copying a state (the driving POMDP: about 30% fewer steps), not for RockSample.
   bool continue_rollouts = false;
+  /// With threads > 1, loops over fewer particles than this stay on one thread: most nodes below
+  /// the root hold a handful of particles, and forking for them costs more than it saves.
+  int parallel_min_particles = 8;
 };
 
 struct DespotStats {
@@ -208,7 +211,7 @@ class Despot {
     const std::vector<int>& parts = node.particles;
     const int depth = node.depth;
     const bool at_limit = node.depth >= params_.max_depth;
-#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
+#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (parallel(n))
     for (std::size_t i = 0; i < n; ++i) {
       const int p = parts[i];
       const double value = rollout(p, depth, remaining, scratch(omp_get_thread_num()));
@@ -264,6 +267,12 @@ class Despot {
     return value;
   }
 
+  /// Fork threads for a loop over n particles? Only when there are enough to pay for the fork
+  /// and join (which costs more than a few PORCA steps, and far more than RockSample steps).
+  bool parallel(std::size_t n) const {
+    return params_.threads > 1 && n >= static_cast<std::size_t>(std::max(2, params_.parallel_min_particles));
+  }
+
   /// gamma^depth (std::pow's value, from a table).
   double discount_to(int depth) const {
     const auto d = static_cast<std::size_t>(depth);
@@ -304,7 +313,7 @@ class Despot {
     const auto actions = static_cast<std::size_t>(model_.num_actions());
     next_states_.resize(n * actions);
     outcomes_.resize(n * actions);
-#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (params_.threads > 1 && n > 1)
+#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (parallel(n))
     for (std::size_t i = 0; i < n; ++i) {
       const int p = parts[i];
       const State& from = states_[static_cast<std::size_t>(p)];
