@@ -27,10 +27,7 @@ void add_belief_commands(CLI::App& app) {
   b->add_option("--out", *out, "Also write the JSON here");
   b->add_flag("--force", *force, "Overwrite --out if it exists");
   b->callback([c, out, force] {
-    namespace fs = std::filesystem;
-    if (!out->empty() && fs::exists(*out) && !*force) {
-      throw InputError("--out " + *out + ": exists (use --force to overwrite it)");
-    }
+    if (!out->empty()) prepare_output_file(*out, *force, "--out");
     const auto result = bench::evaluate_belief(*c);
     if (!out->empty()) write_file_atomically(*out, result.dump(2) + "\n");
     std::cout << result.dump() << "\n";

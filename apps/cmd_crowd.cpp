@@ -33,6 +33,7 @@ struct CrowdOptions {
   int max_neighbors = 10;
   int steps = 100;
   std::string out;
+  bool force = false;
 };
 
 void run_crowd(const CrowdOptions& o) {
@@ -42,6 +43,7 @@ void run_crowd(const CrowdOptions& o) {
   if (!model) throw InputError("--model: unknown model '" + o.model + "'");
 
   // Read and validate everything before the output file is touched.
+  prepare_output_file(o.out, o.force, "--out");
   std::vector<CrowdAgentSpec> specs = read_agents_csv(o.agents);
   std::vector<models::Polygon> polygons;
   if (!o.obstacles.empty()) polygons = read_obstacles_json(o.obstacles);
@@ -149,18 +151,19 @@ void add_crowd_commands(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   crowd->add_option("--steps", crowd_opts->steps, "Steps to simulate")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   crowd->add_option("--out", crowd_opts->out, "Trajectory CSV: step,id,x,y,vx,vy")->required();
+  crowd->add_flag("--force", crowd_opts->force, "Overwrite --out if it exists");
   crowd->callback([crowd_opts] { run_crowd(*crowd_opts); });
 
   auto bench_opts = std::make_shared<BenchOptions>();
   CLI::App* bench = app.add_subcommand(
       "crowd-bench", "Time the Circle benchmark (N agents to their antipodes) and print JSON");
   bench->add_option("--model", bench_opts->model, "orca | porca")->capture_default_str();
-  bench->add_option("--n", bench_opts->n, "Agents")->check(CLI::PositiveNumber)->required();
+  bench->add_option("--n", bench_opts->n, "Agents")->check(CLI::Range(1, 100000))->required();
   bench->add_option("--steps", bench_opts->steps, "Steps per repeat")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   bench->add_option("--threads", bench_opts->threads, "Threads inside one step")
       ->check(CLI::Range(1, 256))

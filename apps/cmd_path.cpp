@@ -19,10 +19,12 @@ namespace {
 struct PathOptions {
   std::string scenario;
   std::string out;
+  bool force = false;
   int repeats = 1;
 };
 
 void run_path(const PathOptions& o) {
+  if (!o.out.empty()) prepare_output_file(o.out, o.force, "--out");
   const auto scenario = sim::load_scenario(sim::resolve_scenario_path(o.scenario));
   const planners::HybridAStar planner(scenario);
   planners::PathPlan plan;
@@ -63,6 +65,7 @@ void add_path_commands(CLI::App& app) {
   CLI::App* p = app.add_subcommand("path", "Plan the vehicle's path with hybrid A*; print {length_m, nodes, ms}");
   p->add_option("--scenario", o->scenario, "Scenario name or file")->required();
   p->add_option("--out", o->out, "Write the path as JSON {points: [[x, y], ...], headings}");
+  p->add_flag("--force", o->force, "Overwrite --out if it exists");
   p->add_option("--repeats", o->repeats, "Plan this many times and report the median ms")
       ->check(CLI::Range(1, 1000));
   p->callback([o] { run_path(*o); });

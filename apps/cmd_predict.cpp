@@ -22,7 +22,8 @@ struct PredictOptions {
   std::string format = "auto";
   std::string models = "const-vel,pref-vel,orca,porca";
   double threshold = 0.4;
-  std::string out = "results/table1.json";
+  std::string out;  ///< Empty: print only.
+  bool force = false;
   int threads = 0;
   double radius = 0.2;
   double time_horizon = 3.0;
@@ -30,6 +31,16 @@ struct PredictOptions {
 
 void run_predict(const PredictOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  namespace fs = std::filesystem;
+  fs::path csv;
+  if (!o.out.empty()) {
+    if (fs::path(o.out).extension() != ".json") {
+      throw InputError("--out " + o.out + ": expected a .json file (the CSV is written beside it with .csv)");
+    }
+    csv = fs::path(o.out).replace_extension(".csv");
+    prepare_output_file(o.out, o.force, "--out");
+    prepare_output_file(csv.string(), o.force, "--out (its CSV)");
+  }
   bench::PredictParams p;
   p.threshold = o.threshold;
   p.threads = o.threads;
@@ -57,12 +68,11 @@ void run_predict(const PredictOptions& o) {
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result["wall_time_s"] = s;
-  namespace fs = std::filesystem;
-  const fs::path out(o.out);
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  write_file_atomically(out.string(), result.dump(2) + "\n");
-  fs::path csv = out;
-  csv.replace_extension(".csv");
+  if (o.out.empty()) {  // no file asked for: the whole result on stdout
+    std::cout << result.dump() << "\n";
+    return;
+  }
+  write_file_atomically(o.out, result.dump(2) + "\n");
   write_file_atomically(csv.string(), bench::predict_csv(result));
   nlohmann::json line = {{"datasets", sets.size()}, {"windows", windows}, {"models", p.models}, {"wall_time_s", s}, {"out", o.out}};
   std::cout << line.dump() << "\n";
@@ -77,10 +87,11 @@ void add_predict_commands(CLI::App& app) {
   p->add_option("--format", o->format, "auto | ethucy | obsmat | vci");
   p->add_option("--models", o->models, "Comma-separated models (default all four)");
   p->add_option("--threshold", o->threshold, "Success: mean error below this (m)")->check(CLI::PositiveNumber);
-  p->add_option("--out", o->out, "JSON output; the CSV goes beside it (default results/table1.json)");
+  p->add_option("--out", o->out, "JSON output (.json); the CSV goes beside it (default: print the JSON, write nothing)");
+  p->add_flag("--force", o->force, "Overwrite --out and its CSV if they exist");
   p->add_option("--radius", o->radius, "Pedestrian radius in ORCA/PORCA, m (default 0.2)")->check(CLI::Range(0.01, 2.0));
   p->add_option("--time-horizon", o->time_horizon, "ORCA/PORCA horizon, s (default 3)")->check(CLI::Range(0.1, 30.0));
-  p->add_option("--threads", o->threads, "OpenMP threads (default: every core)")->check(CLI::NonNegativeNumber);
+  p->add_option("--threads", o->threads, "OpenMP threads (default: every core)")->check(CLI::Range(0, 1024));
   p->callback([o] { run_predict(*o); });
 }
 

@@ -25,6 +25,7 @@ struct RenderOptions {
   std::string path;
   double interval = 1.0;
   double scale = 20.0;
+  bool force = false;
 };
 
 const char* kIntentionColors[] = {"#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e",
@@ -52,6 +53,7 @@ void polyline(std::ostringstream& svg, const std::vector<std::pair<double, doubl
 }
 
 void render(const RenderOptions& o) {
+  prepare_output_file(o.out, o.force, "-o");
   const auto trace = read_json_file(o.trace);
   if (!trace.is_object() || trace.value("format", "") != "porca-trace/1" || !trace.contains("steps")) {
     throw InputError(o.trace + ": not a porca trace (expected \"format\": \"porca-trace/1\")");
@@ -186,6 +188,7 @@ void add_render_commands(CLI::App& app) {
   r->add_option("trace", o->trace, "Trace JSON written by porca run --trace")->required();
   r->add_option("-o,--out", o->out, "SVG file to write")->required();
   r->add_option("--path", o->path, "Overlay a path file (porca path --out)");
+  r->add_flag("--force", o->force, "Overwrite -o if it exists");
   r->add_option("--interval", o->interval, "Seconds between drawn vehicle footprints")
       ->check(CLI::PositiveNumber);
   r->callback([o] { render(*o); });

@@ -13,6 +13,7 @@
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
 #include "sim/input_error.h"
+#include "sim/text_format.h"
 #include "sim/rng.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
@@ -28,6 +29,7 @@ struct RunOptions {
   std::string trace;
   double speed = 0.0;
   std::vector<std::string> params;
+  bool force = false;
 };
 
 planners::PlannerParams collect_params(const std::vector<std::string>& items) {
@@ -40,7 +42,16 @@ planners::PlannerParams collect_params(const std::vector<std::string>& items) {
 void run_one(const RunOptions& o) {
   const auto scenario = sim::load_scenario(sim::resolve_scenario_path(o.scenario));
   auto params = collect_params(o.params);
-  if (o.speed > 0) params.set("const-speed.speed", std::to_string(o.speed));
+  for (const auto& [key, value] : params.values()) {
+    if (key.substr(0, key.find('.')) != o.planner) {
+      throw InputError("--param " + key + "=" + value + ": a parameter of another planner than --planner " + o.planner);
+    }
+  }
+  if (o.speed > 0) {
+    if (o.planner != "const-speed") throw InputError("--speed: only for --planner const-speed");
+    params.set("const-speed.speed", format_double(o.speed));
+  }
+  if (!o.trace.empty()) prepare_output_file(o.trace, o.force, "--trace");
   std::string trace;
   const auto result =
       planners::run_named_trial(scenario, o.planner, params, o.seed, o.trace.empty() ? nullptr : &trace);
@@ -99,6 +110,7 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--speed", o->speed, "const-speed's speed, m/s (same as --param const-speed.speed=V)")
       ->check(CLI::PositiveNumber);
   run->add_option("--param", o->params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
+  run->add_flag("--force", o->force, "Overwrite the --trace file if it exists");
   run->callback([o] { run_one(*o); });
 
   auto files = std::make_shared<std::vector<std::string>>();

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "bench/directory_lock.h"
 #include "bench/summary.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
@@ -113,8 +114,14 @@ class Progress {
 
 nlohmann::json run_bench(const BenchConfig& c) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (c.trials <= 0) throw InputError("--trials " + std::to_string(c.trials) + ": must be >= 1");
-  if (c.threads < 0) throw InputError("--threads " + std::to_string(c.threads) + ": must be >= 0");
+  if (c.trials < 1 || c.trials > kMaxTrials) {
+    throw InputError("--trials " + std::to_string(c.trials) + ": expected an integer in [1, " +
+                     std::to_string(kMaxTrials) + "]");
+  }
+  if (c.threads < 0 || c.threads > kMaxThreads) {
+    throw InputError("--threads " + std::to_string(c.threads) + ": expected an integer in [0, " +
+                     std::to_string(kMaxThreads) + "] (0: every core)");
+  }
 
   // Scenarios.
   std::vector<std::string> files;
@@ -182,7 +189,12 @@ nlohmann::json run_bench(const BenchConfig& c) {
   }
   if (!c.extra.empty()) config["extra"] = c.extra;
 
-  // Output directory.
+  // The path planner and initial paths, once per scenario (may throw: no path), before the
+  // output directory is touched.
+  std::vector<std::unique_ptr<planners::ScenarioContext>> contexts;
+  for (const auto& s : scenarios) contexts.push_back(std::make_unique<planners::ScenarioContext>(*s));
+
+  // Output directory, locked for the whole run.
   const fs::path dir(c.out);
   std::error_code ec;
   const fs::path manifest_path = dir / "manifest.json";
@@ -192,11 +204,16 @@ nlohmann::json run_bench(const BenchConfig& c) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw InputError("--out " + c.out + ": exists and is not a directory");
   }
-  const bool nonempty = fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
+  if (!c.resume && fs::is_directory(dir, ec) && !directory_is_empty(dir.string())) {
+    throw InputError("--out " + c.out + ": directory is not empty (use --resume to continue the run in it, or a new directory)");
+  }
+  if (c.resume && !fs::is_regular_file(manifest_path, ec)) {
+    throw InputError("--resume: " + manifest_path.string() + " not found (nothing to resume)");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("--out " + c.out + ": cannot create the directory (" + ec.message() + ")");
+  const DirectoryLock lock(dir.string(), "--out");
   if (c.resume) {
-    if (!fs::is_regular_file(manifest_path, ec)) {
-      throw InputError("--resume: " + manifest_path.string() + " not found (nothing to resume)");
-    }
     nlohmann::json old;
     try {
       std::ifstream in(manifest_path);
@@ -204,7 +221,7 @@ nlohmann::json run_bench(const BenchConfig& c) {
     } catch (const std::exception&) {
       throw InputError("--resume: " + manifest_path.string() + " is not valid JSON");
     }
-    if (!old.contains("config") || old["config"] != config) {
+    if (!old.is_object() || !old.contains("config") || old["config"] != config) {
       throw InputError("--resume: " + manifest_path.string() +
                        " was written for another configuration (scenarios, planners, trials, seed "
                        "or params differ); use a new --out");
@@ -221,11 +238,9 @@ nlohmann::json run_bench(const BenchConfig& c) {
         // A line cut by a kill: that trial runs again.
       }
     }
-  } else if (nonempty) {
+  } else if (!directory_is_empty(dir.string())) {  // filled between the check and the lock
     throw InputError("--out " + c.out + ": directory is not empty (use --resume to continue the run in it, or a new directory)");
   }
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + c.out + ": cannot create the directory (" + ec.message() + ")");
   {
     const fs::path probe = dir / ".write-test";
     std::ofstream t(probe);
@@ -233,10 +248,6 @@ nlohmann::json run_bench(const BenchConfig& c) {
     t.close();
     fs::remove(probe, ec);
   }
-
-  // The path planner and initial paths, once per scenario (may throw: no path).
-  std::vector<std::unique_ptr<planners::ScenarioContext>> contexts;
-  for (const auto& s : scenarios) contexts.push_back(std::make_unique<planners::ScenarioContext>(*s));
 
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
@@ -305,6 +316,10 @@ nlohmann::json run_bench(const BenchConfig& c) {
     }
     if (!error.empty()) {
       std::fclose(out);
+      // Finished trials stay in trials.jsonl: --resume continues once the cause is fixed.
+      manifest["status"] = "failed";
+      manifest["error"] = error;
+      write_file_atomically(manifest_path.string(), manifest.dump(2) + "\n");
       throw InputError(error);
     }
   };

@@ -12,6 +12,11 @@
 
 namespace porca::bench {
 
+/// Bounds of the job list and of the thread team (larger values would only build an endless
+/// job list or crash the OpenMP runtime).
+inline constexpr long long kMaxTrials = 100000;
+inline constexpr int kMaxThreads = 1024;
+
 struct BenchConfig {
   std::vector<std::string> scenarios = {"all"};  ///< Names (scenarios/NAME.json), paths, or "all".
   std::vector<std::string> planners = {"all"};   ///< Planner names or "all".

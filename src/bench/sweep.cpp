@@ -7,6 +7,7 @@
 #include <set>
 
 #include "bench/bench.h"
+#include "bench/directory_lock.h"
 #include "bench/plot.h"
 #include "bench/summary.h"
 #include "planners/registry.h"
@@ -82,6 +83,9 @@ std::vector<Combination> combinations(const std::vector<Axis>& axes, const std::
 
 nlohmann::json run_sweep(const SweepConfig& c) {
   if (c.planners.empty()) throw InputError("--planner: give at least one planner");
+  if (c.trials < 1 || c.trials > kMaxTrials) {
+    throw InputError("--trials " + std::to_string(c.trials) + ": expected an integer in [1, " + std::to_string(kMaxTrials) + "]");
+  }
   if (c.param_axes.empty() && c.set_axes.empty()) {
     throw InputError("give at least one --param NAME=V1,V2,... or --set FIELD=V1,V2,...");
   }
@@ -116,9 +120,15 @@ nlohmann::json run_sweep(const SweepConfig& c) {
   }
 
   std::error_code ec;
-  if (!c.resume && fs::is_directory(c.out, ec) && !fs::is_empty(c.out, ec)) {
+  if (fs::exists(c.out, ec) && !fs::is_directory(c.out, ec)) {
+    throw InputError("--out " + c.out + ": exists and is not a directory");
+  }
+  if (!c.resume && fs::is_directory(c.out, ec) && !directory_is_empty(c.out)) {
     throw InputError("--out " + c.out + ": directory is not empty (use --resume to continue the sweep in it)");
   }
+  fs::create_directories(c.out, ec);
+  if (ec) throw InputError("--out " + c.out + ": cannot create the directory (" + ec.message() + ")");
+  const DirectoryLock lock(c.out, "--out");
   nlohmann::json sweep;
   sweep["scenario"] = c.scenario;
   sweep["planners"] = c.planners;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -190,6 +191,26 @@ std::vector<models::Polygon> read_obstacles_json(const std::string& path) {
     polygons.push_back(std::move(polygon));
   }
   return polygons;
+}
+
+void prepare_output_file(const std::string& path, bool force, const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(path);
+  if (path.empty()) throw InputError(flag + ": an empty path");
+  if (fs::is_directory(p, ec)) throw InputError(flag + " " + path + ": is a directory");
+  if (fs::exists(p, ec) && !force) {
+    throw InputError(flag + " " + path + ": exists (use --force to overwrite it)");
+  }
+  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  for (fs::path q = parent; !q.empty(); q = q.parent_path()) {
+    if (fs::exists(q, ec) && !fs::is_directory(q, ec)) {
+      throw InputError(flag + " " + path + ": " + q.string() + " is a file, not a directory");
+    }
+    if (q == q.parent_path()) break;
+  }
+  fs::create_directories(parent, ec);
+  if (ec) throw InputError(flag + " " + path + ": cannot create " + parent.string() + " (" + ec.message() + ")");
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {

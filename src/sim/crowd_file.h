@@ -38,4 +38,9 @@ std::vector<models::Polygon> read_obstacles_json(const std::string& path);
 /// reader never sees half a file. Throws InputError when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+/// Before any work: `path` (given with `flag`) may be written. It must not exist unless `force`
+/// (no command overwrites a result unasked), and its directory is created if missing; a parent
+/// that is a file, or a directory that cannot be made, is an InputError naming flag and path.
+void prepare_output_file(const std::string& path, bool force, const std::string& flag);
+
 }  // namespace porca
