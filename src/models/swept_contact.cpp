@@ -107,7 +107,8 @@ double first_overlap_between(const Clearance& g, double clear, double inside) {
 }  // namespace
 
 SweptFootprint::SweptFootprint(const VehicleSweep& v)
-    : v_(v), straight_(v.turn == 0.0), axis0_(std::cos(v.heading), std::sin(v.heading)) {
+    : v_(v), straight_(v.turn == 0.0), axis0_(std::cos(v.heading), std::sin(v.heading)),
+      half_diagonal_(std::sqrt(v.half_length * v.half_length + v.half_width * v.half_width)) {
   centre0_ = v_.position;
   if (straight_) {
     centre1_ = v_.position + v_.distance * axis0_;
@@ -147,6 +148,19 @@ SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const
 
 SweptContact SweptFootprint::contact(const Vec2& start, const Vec2& end, double radius,
                                      double resolve_below) const {
+  if (resolve_below <= 0.0) {
+    // Only overlaps matter: a disc whose centre stays farther from the footprint's centre than
+    // the half-diagonal plus its radius cannot touch it. The centres part by at most the two
+    // motions (the disc's bounded by its L1 length): no square root for the many far ones.
+    const Vec2 d = start - v_.position;
+    const double reach = half_diagonal_ + radius + std::fabs(end.x() - start.x()) +
+                         std::fabs(end.y() - start.y()) + v_.distance;
+    if (abs_sq(d) > reach * reach) {
+      SweptContact far;
+      far.min_clearance = std::sqrt(abs_sq(d)) - reach;  // a lower bound, > 0 >= resolve_below
+      return far;
+    }
+  }
   const Clearance g(*this, start, end, radius);
   const double duration = v_.duration;
   SweptContact out;

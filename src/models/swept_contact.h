@@ -56,7 +56,7 @@ struct VehicleSweep {
 struct SweptContact {
   /// m: the smallest clearance g(t) over the step (negative: overlap depth), exact to about
   /// 1e-9 m when it is below the caller's `resolve_below`; otherwise only known to be at least
-  /// resolve_below (the smaller end value is returned).
+  /// resolve_below (a lower bound at least that large is returned).
   double min_clearance = 0.0;
   /// s: the first moment of overlap in [0, duration]; negative when the disc never overlaps.
   double first_overlap = -1.0;
@@ -84,6 +84,7 @@ class SweptFootprint {
   VehicleSweep v_;
   bool straight_;
   Vec2 axis0_, centre0_, centre1_, axis1_;
+  double half_diagonal_;
 };
 
 /// The contact of a disc moving from `start` to `end` (m) with radius `radius` against the

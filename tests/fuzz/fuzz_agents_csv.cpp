@@ -1,0 +1,21 @@
+// The agents CSV of `porca crowd`, then one crowd step of what it accepts.
+#include "fuzz_util.h"
+#include "models/model_registry.h"
+#include "models/motion_model.h"
+#include "sim/crowd_file.h"
+#include "sim/input_error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace porca;
+  try {
+    const auto specs = read_agents_csv(fuzz::scratch_file("agents.csv", data, size));
+    if (specs.size() > 300) return 0;
+    std::vector<models::Agent> agents;
+    for (const auto& s : specs) agents.push_back(s.agent);
+    const auto model = models::make_motion_model("porca", {});
+    models::ModelWorkspace ws;
+    models::step_crowd(*model, agents, nullptr, {}, 0.1, ws);
+  } catch (const InputError&) {
+  }
+  return 0;
+}

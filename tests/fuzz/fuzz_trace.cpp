@@ -1,0 +1,15 @@
+// Traces as `porca render` reads them.
+#include "bench/render.h"
+#include "fuzz_util.h"
+#include "sim/input_error.h"
+#include "sim/json_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace porca;
+  try {
+    const auto trace = parse_json_text(fuzz::text(data, size), "trace.json");
+    (void)bench::render_trace_svg(trace, {}, nullptr, "trace.json");
+  } catch (const InputError&) {
+  }
+  return 0;
+}
