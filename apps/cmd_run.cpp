@@ -64,7 +64,9 @@ void validate(const std::vector<std::string>& files) {
   for (const auto& f : files) {
     try {
       const auto s = sim::load_scenario(sim::resolve_scenario_path(f));
-      // The generators must be able to place their crowd (seed 0's draw).
+      // What a run would reject too: no path to the goal (a planned route), a crowd the
+      // generators cannot place (seed 0's draw).
+      const planners::ScenarioContext context(s);
       Rng rng(derive_seed(0, "crowd"));
       const auto crowd = sim::generate_crowd(s, rng);
       std::cout << "ok " << f << " (" << crowd.size() << " pedestrians, " << s.goals.size()

@@ -168,6 +168,12 @@ nlohmann::json run_bench(const BenchConfig& c) {
   planners::PlannerParams params;
   for (const auto& item : c.params) params.add(item);
   planners::validate_params(params);
+  for (const auto& [key, value] : params.values()) {
+    const std::string planner = key.substr(0, key.find('.'));
+    if (std::find(planners.begin(), planners.end(), planner) == planners.end()) {
+      throw InputError("--param " + key + "=" + value + ": planner '" + planner + "' is not in this run (--planners)");
+    }
+  }
   const bool has_porca = std::find(planners.begin(), planners.end(), "pomdp-porca") != planners.end();
   const bool match_speed = has_porca && !params.has("const-speed.speed");
 

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs a libFuzzer target (tests/fuzz) for a bounded time, after replaying its regression cases.
+#   scripts/fuzz.sh TARGET SECONDS      e.g. scripts/fuzz.sh fuzz_scenario 60
+#   scripts/fuzz.sh all SECONDS         every target, SECONDS each
+# Targets: fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace.
+# Builds the fuzz preset (clang, ASan + UBSan) when needed. The corpus grows in build/fuzz/corpus
+# from the committed seeds in tests/fuzz/corpus; a finding is written to build/fuzz/findings and
+# fails the run: minimise it, fix the code, and keep it in tests/fuzz/regressions/TARGET/.
+# Prints executions, coverage (edges) and features per target.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target=${1:?usage: scripts/fuzz.sh TARGET|all SECONDS}
+seconds=${2:?usage: scripts/fuzz.sh TARGET|all SECONDS}
+all=(fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace)
+if [ "$target" = all ]; then targets=("${all[@]}"); else targets=("$target"); fi
+if [ ! -x build/fuzz/tests/fuzz/${targets[0]} ]; then
+  cmake --preset fuzz > /dev/null
+  cmake --build --preset fuzz
+fi
+mkdir -p build/fuzz/findings
+status=0
+for t in "${targets[@]}"; do
+  bin=build/fuzz/tests/fuzz/$t
+  corpus=build/fuzz/corpus/$t
+  mkdir -p "$corpus"
+  cp -n tests/fuzz/corpus/$t/* "$corpus"/ 2>/dev/null || true
+  if [ -d tests/fuzz/regressions/$t ] && [ -n "$(ls -A tests/fuzz/regressions/$t)" ]; then
+    "$bin" -runs=0 tests/fuzz/regressions/$t > /dev/null 2>&1 || { echo "fuzz: $t: a regression case fails again"; status=1; continue; }
+  fi
+  log=build/fuzz/$t.log
+  if ! "$bin" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+      -artifact_prefix=build/fuzz/findings/$t- "$corpus" > "$log" 2>&1; then
+    echo "fuzz: $t: FINDING (see $log and build/fuzz/findings/)"
+    grep -m5 -E "ERROR|SUMMARY|Test unit written" "$log" || true
+    status=1
+  fi
+  execs=$(grep -o "stat::number_of_executed_units: [0-9]*" "$log" | awk '{print $2}')
+  cov=$(grep -E "^#[0-9]+" "$log" | tail -1 | grep -o "cov: [0-9]*" | awk '{print $2}')
+  ft=$(grep -E "^#[0-9]+" "$log" | tail -1 | grep -o "ft: [0-9]*" | awk '{print $2}')
+  echo "fuzz: $t: ${execs:-0} executions in ${seconds} s, coverage ${cov:-?} edges, ${ft:-?} features, corpus $(ls "$corpus" | wc -l)"
+done
+exit $status
