@@ -1,4 +1,4 @@
-// The prediction benchmark (the paper's Table I, issue #4's protocol): how well each motion
+// The prediction benchmark (the paper's Table I, with the protocol of docs/TABLE1.md): how well each motion
 // model predicts real pedestrians' next seconds.
 //
 // For every track, subsampled from its own first frame at the data set's sample step, and every

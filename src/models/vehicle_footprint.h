@@ -1,4 +1,4 @@
-// How pedestrians see the vehicle's rectangular footprint (paper §IV-C2; ALGORITHMS.md §2.3).
+// How pedestrians see the vehicle's rectangular footprint (paper §IV-C2; docs/MODELS.md).
 //
 // The paper's code covers the scooter with one disc (radius about 0.88 m for 1.54 x 0.87 m), which
 // makes pedestrians keep 0.4 m too much clearance at the sides. We cover it with a row of

@@ -1,4 +1,4 @@
-// What a planner sees and what it commands (ARCHITECTURE.md, "one tick of a trial").
+// What a planner sees and what it commands (docs/DESIGN.md, "data flow").
 //
 // The world drives the Planner interface; planners (src/planners/) implement it. An Observation
 // holds what a vehicle's sensors give: its own pose, speed and path, and the pedestrians' ids,

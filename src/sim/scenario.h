@@ -1,4 +1,4 @@
-// A scenario: the immutable model of a trial (ARCHITECTURE.md, "the one idea"), read once from a
+// A scenario: the immutable model of a trial (docs/DESIGN.md, "the one idea"), read once from a
 // JSON file and validated. Everything that changes during a trial lives in TrialState (world.h).
 // The file format, field by field with units, ranges and defaults, is docs/SCENARIOS.md.
 #pragma once

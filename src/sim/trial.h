@@ -1,4 +1,4 @@
-// One trial end to end (ARCHITECTURE.md, "one tick of a trial"): the world, the planner every
+// One trial end to end (docs/DESIGN.md, "data flow"): the world, the planner every
 // planner period, the metrics, and on request a per-step trace.
 //
 // Streams: the crowd's initial state from derive_seed(seed, "crowd"), the world's noise and new

@@ -1,4 +1,4 @@
-// The crowd world (ARCHITECTURE.md): Box2D 2.4 integrates the bodies, the crowd model chooses
+// The crowd world (docs/DESIGN.md): Box2D 2.4 integrates the bodies, the crowd model chooses
 // the pedestrians' velocities, the vehicle moves by its own kinematics.
 //
 //  - Pedestrians are dynamic circles. Every step the crowd model (PORCA by default) computes

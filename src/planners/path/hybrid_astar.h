@@ -1,4 +1,4 @@
-// Hybrid A* (Dolgov, Thrun, Montemerlo, Diebel 2008/2010; ALGORITHMS.md §5): A* over
+// Hybrid A* (Dolgov, Thrun, Montemerlo, Diebel 2008/2010; docs/PLANNERS.md): A* over
 // (x, y, heading) cells that keeps each node's continuous pose, so every path it returns is
 // drivable by a forward-moving car with bounded steering.
 //

@@ -1,5 +1,5 @@
 // DESPOT: Determinized Sparse Partially Observable Tree (Somani, Ye, Hsu, Lee, NIPS 2013; Ye,
-// Somani, Hsu, Lee, JAIR 2017), an anytime online POMDP solver. ALGORITHMS.md §4.
+// Somani, Hsu, Lee, JAIR 2017), an anytime online POMDP solver. docs/PLANNERS.md.
 //
 // K scenarios: K particles sampled from the belief, each with its own random stream indexed by
 // depth (stream(k, d) = derive_seed(search seed, k, d)), so that the model's step is a

@@ -1,4 +1,4 @@
-// The intention POMDP of the paper's §V-B (ALGORITHMS.md §3), as a DESPOT model.
+// The intention POMDP of the paper's §V-B (docs/PLANNERS.md), as a DESPOT model.
 //
 // State: the vehicle's arc length along its path and speed (its pose follows from the path), and
 // for each of the n nearest pedestrians (within `range`, at most `max_pedestrians`): position,
