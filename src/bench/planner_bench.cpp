@@ -126,7 +126,7 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   (void)planners::make_planner(c.planner, context, params);  // bad names fail before recording
 
   std::vector<double> ms;
-  double trials = 0.0;
+  double trials = 0.0, nodes = 0.0, expansion_steps = 0.0, rollout_steps = 0.0;
   for (const std::uint64_t seed : c.seeds) {
     Recorder recorder(scenario.vehicle.default_speed);
     sim::run_trial(scenario, recorder, context.initial_path(), seed);
@@ -141,7 +141,11 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
         const auto t0 = std::chrono::steady_clock::now();
         planner->decide(o, rng);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        trials += static_cast<double>(planner->last_stats().trials);
+        const auto st = planner->last_stats();
+        trials += static_cast<double>(st.trials);
+        nodes += static_cast<double>(st.nodes);
+        expansion_steps += static_cast<double>(st.expansion_steps);
+        rollout_steps += static_cast<double>(st.rollout_steps);
       }
     }
   }
@@ -157,7 +161,11 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   out["decisions"] = ms.size();
   out["ms"] = {{"median", median}, {"p95", nearest_rank(ms, 0.95)}, {"p99", nearest_rank(ms, 0.99)},
                {"max", nearest_rank(ms, 1.0)}, {"mean", ms.empty() ? 0.0 : sum / static_cast<double>(ms.size())}};
-  out["trials_per_decision"] = ms.empty() ? 0.0 : trials / static_cast<double>(ms.size());
+  const double count = ms.empty() ? 1.0 : static_cast<double>(ms.size());
+  out["trials_per_decision"] = trials / count;
+  out["nodes_per_decision"] = nodes / count;
+  out["expansion_steps_per_decision"] = expansion_steps / count;
+  out["rollout_steps_per_decision"] = rollout_steps / count;
   out["reference_ms"] = reference;
   out["ratio_to_reference"] = reference > 0 ? median / reference : 0.0;
   return out;

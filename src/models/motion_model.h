@@ -30,7 +30,19 @@ struct CrowdView {
   std::span<const Agent> agents;
   const ObstacleSet* obstacles = nullptr;  ///< May be null: no obstacles.
   std::span<const VehicleAgent> vehicles = {};
+  /// Optional, indexed like agents: agents marked 0 are not simulated by the model but walk at
+  /// their preferred velocity (Pref-Vel, within max_speed); they still count as neighbours of the
+  /// others. Empty: every agent is simulated. The POMDP's cheaper rollouts use it for pedestrians
+  /// far from the vehicle (planners/pomdp/driving_pomdp.h).
+  std::span<const unsigned char> simulated = {};
 };
+
+/// Pref-Vel's choice for one agent: its preferred velocity, shortened to max_speed.
+inline Vec2 preferred_velocity_within_max(const Agent& a) {
+  Vec2 v = a.pref_velocity;
+  if (abs_sq(v) > sqr(a.max_speed)) v = normalized(v) * a.max_speed;
+  return v;
+}
 
 /// The outcome of phase one for one agent.
 struct AgentUpdate {

@@ -123,9 +123,14 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   const auto previous = [&ws, slots](std::size_t i) {
     return std::span<int>(ws.previous_neighbors).subspan(i * slots, slots);
   };
+  const auto skipped = [&crowd](std::size_t i) { return !crowd.simulated.empty() && !crowd.simulated[i]; };
   if (threads == 1) {
     ThreadScratch& scratch = ws.per_thread[0];
     for (std::size_t i = 0; i < n; ++i) {
+      if (skipped(i)) {
+        out[i] = {preferred_velocity_within_max(crowd.agents[i]), crowd.agents[i].patience, true};
+        continue;
+      }
       const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, index, previous(i), scratch);
       out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
     }
@@ -137,6 +142,10 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
+    if (skipped(k)) {
+      out[k] = {preferred_velocity_within_max(crowd.agents[k]), crowd.agents[k].patience, true};
+      continue;
+    }
     const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, index, previous(k), scratch);
     out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
   }

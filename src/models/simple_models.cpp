@@ -13,9 +13,7 @@ void PrefVel::compute(const CrowdView& crowd, double /*dt*/, std::span<AgentUpda
                       ModelWorkspace& /*ws*/) const {
   for (std::size_t i = 0; i < crowd.agents.size(); ++i) {
     const Agent& a = crowd.agents[i];
-    Vec2 v = a.pref_velocity;
-    if (abs_sq(v) > sqr(a.max_speed)) v = normalized(v) * a.max_speed;
-    out[i] = {v, a.patience, true};
+    out[i] = {preferred_velocity_within_max(a), a.patience, true};
   }
 }
 

@@ -1,6 +1,7 @@
 #include "planners/registry.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "planners/const_speed.h"
 #include "planners/dynamic_hybrid_astar.h"
@@ -27,6 +28,7 @@ const std::vector<ParamInfo> kPomdpParams = {
     {"pedestrian_noise", "m, [0, 5]; default 0.1"},
     {"observation_cell", "m, (0, 10]; default 1"},
     {"collision_margin", "m, [0, 1]: closer to the footprint than this counts as a collision; default 0"},
+    {"rollout_model_range", "m, (0, 1000] or inf: in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; inf: exact); default 3"},
     {"belief_sigma", "m/s, (0, 10]; default 0.5"},
     {"belief_likelihood", "what an intention predicts in the belief update: pref-vel (walk straight to the goal) | model (the planner's motion model); default pref-vel"},
     {"motion_model", "the model inside the POMDP: porca | orca | pref-vel | const-vel; default by planner"},
@@ -143,6 +145,11 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     p.pedestrian_noise = params.number(name, "pedestrian_noise", p.pedestrian_noise, 0.0, 5.0);
     p.observation_cell = params.number(name, "observation_cell", p.observation_cell, 1e-3, 10.0);
     p.collision_margin = params.number(name, "collision_margin", p.collision_margin, 0.0, 1.0);
+    if (params.has(name + ".rollout_model_range") && params.values().at(name + ".rollout_model_range") == "inf") {
+      p.rollout_model_range = std::numeric_limits<double>::infinity();
+    } else {
+      p.rollout_model_range = params.number(name, "rollout_model_range", p.rollout_model_range, 1e-3, 1000.0);
+    }
     BeliefParams b;
     b.sigma = params.number(name, "belief_sigma", b.sigma, 1e-3, 10.0);
     b.likelihood = params.choice(name, "belief_likelihood", "pref-vel", {"pref-vel", "model"}) == "model"

@@ -53,6 +53,8 @@ struct DecisionStats {
   double ms = 0.0;           ///< Wall time of the decision (filled by the trial loop).
   long long trials = 0;      ///< DESPOT trials.
   long long nodes = 0;       ///< Tree nodes / search expansions.
+  long long expansion_steps = 0;  ///< DESPOT: particle-actions stepped in expansions.
+  long long rollout_steps = 0;    ///< DESPOT: model steps simulated in rollouts.
   int depth = 0;             ///< Deepest node reached.
   double lower = 0.0;        ///< DESPOT root bounds.
   double upper = 0.0;

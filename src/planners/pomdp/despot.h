@@ -25,7 +25,8 @@
 // leaf_value(const State&) (value after a truncated rollout), default_action(const State&).
 // Optionally step_actions(const State&, uint64_t random, State* next, StepOutcome* out, Scratch&)
 // fills next[a], out[a] for every action at once, exactly as step() would: expansions use it to
-// share the work that does not depend on the action.
+// share the work that does not depend on the action. Optionally rollout_step(State&, uint64_t,
+// int, Scratch&): the simulation rollouts use for the lower bound (a cheaper one), step() else.
 //
 // All search state lives in a Despot object (one per search, or reused): no globals, no statics.
 // threads > 1 steps the particles of an expansion and runs their rollouts in parallel (OpenMP);
@@ -76,6 +77,8 @@ struct DespotParams {
 struct DespotStats {
   long long trials = 0;
   long long nodes = 0;  ///< Belief nodes in the tree.
+  long long particle_steps = 0;  ///< Particle-actions stepped in expansions (a step per action).
+  long long rollout_steps = 0;   ///< Model steps simulated in rollouts.
   int max_depth = 0;
   double lower = 0.0;   ///< Root bounds (values per unit weight).
   double upper = 0.0;
@@ -123,6 +126,8 @@ class Despot {
     if (stats) {
       stats->trials = trials;
       stats->nodes = static_cast<long long>(vnodes_.size());
+      stats->particle_steps = particle_steps_;
+      stats->rollout_steps = rollout_steps_;
       stats->max_depth = max_depth_seen_;
       stats->lower = vnodes_[0].lower / vnodes_[0].weight;
       stats->upper = vnodes_[0].upper / vnodes_[0].weight;
@@ -130,6 +135,22 @@ class Despot {
       stats->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
     return best;
+  }
+
+  /// The root's actions after the last search: bounds per unit weight (what the choice was made on).
+  struct ActionBounds {
+    int action;
+    double lower, upper;
+  };
+  std::vector<ActionBounds> root_actions() const {
+    std::vector<ActionBounds> out;
+    if (vnodes_.empty()) return out;
+    const double w = vnodes_[0].weight;
+    for (const int q : vnodes_[0].children) {
+      const QNode& n = qnodes_[static_cast<std::size_t>(q)];
+      out.push_back({n.action, n.lower / w, n.upper / w});
+    }
+    return out;
   }
 
   /// For tests: every belief node's bounds, checked after the search.
@@ -173,9 +194,11 @@ class Despot {
   void reset(const std::vector<State>& particles) {
     const int threads = std::max(1, params_.threads);
     if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(static_cast<std::size_t>(threads));
+    rollout_steps_counted_.assign(static_cast<std::size_t>(threads), 0);
     vnodes_.clear();
     qnodes_.clear();
     particles_used_ = 0;  // states_ and rollouts_ keep their slots (and their memory)
+    particle_steps_ = rollout_steps_ = 0;
     discount_pow_.resize(static_cast<std::size_t>(params_.max_depth) + 2);
     for (std::size_t d = 0; d < discount_pow_.size(); ++d) {
       discount_pow_[d] = std::pow(model_.discount(), static_cast<double>(d));
@@ -219,6 +242,10 @@ class Despot {
       rollout_value_[i] = w * gd * value;
       upper_value_[i] = w * gd * model_.upper_bound(states_[static_cast<std::size_t>(p)]);
     }
+    for (auto& c : rollout_steps_counted_) {
+      rollout_steps_ += c;
+      c = 0;
+    }
     double lower = 0.0, upper = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       lower += rollout_value_[i];
@@ -252,12 +279,14 @@ class Despot {
     } else {
       r.last = start;
     }
-    for (int t = static_cast<int>(r.rewards.size()); t < remaining && !r.terminal; ++t) {
+    const std::size_t reused = r.rewards.size();
+    for (int t = static_cast<int>(reused); t < remaining && !r.terminal; ++t) {
       const int a = model_.default_action(r.last);
-      const StepOutcome o = model_.step(r.last, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
+      const StepOutcome o = rollout_step(r.last, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
       r.rewards.push_back(o.reward);
       r.terminal = o.terminal;
     }
+    rollout_steps_counted_[static_cast<std::size_t>(omp_get_thread_num())] += static_cast<long long>(r.rewards.size() - reused);
     double value = 0.0, discount = 1.0;
     for (const double reward : r.rewards) {
       value += discount * reward;
@@ -279,18 +308,30 @@ class Despot {
     return d < discount_pow_.size() ? discount_pow_[d] : std::pow(model_.discount(), depth);
   }
 
+  /// One step of a rollout: the model's rollout_step() when it has one (a cheaper simulation for
+  /// the lower bound only), else its step().
+  StepOutcome rollout_step(State& s, std::uint64_t u, int a, Scratch& sc) const {
+    if constexpr (requires { model_.rollout_step(s, u, a, sc); }) {
+      return model_.rollout_step(s, u, a, sc);
+    } else {
+      return model_.step(s, u, a, sc);
+    }
+  }
+
   /// rollout() without keeping anything: the plain DESPOT rollout.
-  double fresh_rollout(int p, int depth, int remaining, Scratch& sc) const {
+  double fresh_rollout(int p, int depth, int remaining, Scratch& sc) {
     State s = states_[static_cast<std::size_t>(p)];
     double value = 0.0, discount = 1.0;
     bool terminal = false;
-    for (int t = 0; t < remaining && !terminal; ++t) {
+    int t = 0;
+    for (; t < remaining && !terminal; ++t) {
       const int a = model_.default_action(s);
-      const StepOutcome o = model_.step(s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
+      const StepOutcome o = rollout_step(s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
       value += discount * o.reward;
       discount *= model_.discount();
       terminal = o.terminal;
     }
+    rollout_steps_counted_[static_cast<std::size_t>(omp_get_thread_num())] += t;
     if (!terminal) value += discount * model_.leaf_value(s);
     return value;
   }
@@ -313,6 +354,7 @@ class Despot {
     const auto actions = static_cast<std::size_t>(model_.num_actions());
     next_states_.resize(n * actions);
     outcomes_.resize(n * actions);
+    particle_steps_ += static_cast<long long>(n * actions);
 #pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (parallel(n))
     for (std::size_t i = 0; i < n; ++i) {
       const int p = parts[i];
@@ -525,6 +567,8 @@ class Despot {
   std::vector<Rollout> rollouts_;
   std::vector<int> reuse_from_;  ///< The parent particle whose rollout it continues, or -1.
   int max_depth_seen_ = 0;
+  long long particle_steps_ = 0, rollout_steps_ = 0;
+  std::vector<long long> rollout_steps_counted_;  ///< Per thread, summed into rollout_steps_.
 };
 
 }  // namespace porca::planners

@@ -58,7 +58,7 @@ bool DrivingPomdp::collides(const State& s) const {
 
 bool DrivingPomdp::at_goal(const State& s) const { return s.arc >= goal_arc_; }
 
-void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scratch) const {
+void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const {
   // Its own stream, so that the pedestrians' noise does not depend on the action taken.
   Rng crowd_rng(derive_seed(random, 2));
   const auto& veh = scenario_.vehicle;
@@ -93,6 +93,15 @@ void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scr
   scratch.updates.resize(n);
   if (n > 0) {
     models::CrowdView view{scratch.agents, scenario_.obstacle_set.get(), {&va, 1}};
+    if (rollout && params_.rollout_model_range < std::numeric_limits<double>::infinity()) {
+      const models::Footprint footprint(va);
+      scratch.simulated.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& a = scratch.agents[i];
+        scratch.simulated[i] = footprint.distance(a.position) - a.radius <= params_.rollout_model_range;
+      }
+      view.simulated = scratch.simulated;
+    }
     model_.compute(view, period, scratch.updates, scratch.workspace);
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -149,6 +158,11 @@ StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scrat
   return move_vehicle(s, random, action, scratch.starts);
 }
 
+StepOutcome DrivingPomdp::rollout_step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
+  move_pedestrians(s, random, scratch, true);
+  return move_vehicle(s, random, action, scratch.starts);
+}
+
 void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                                 Scratch& scratch) const {
   next[0] = s;
@@ -192,15 +206,27 @@ int DrivingPomdp::default_action(const State& s) const {
   const sim::Vec2 axis(std::cos(pose.heading), std::sin(pose.heading));
   const double half_len = 0.5 * scenario_.vehicle.length;
   const double half_width = 0.5 * scenario_.vehicle.width;
+  double gap = std::numeric_limits<double>::infinity();  // front edge to the nearest disc ahead
   for (const auto& p : s.pedestrians) {
     const sim::Vec2 d = p.position - pose.position;
-    const double ahead = d.dot(axis) - half_len;
-    const double lateral = std::fabs(models::det(axis, d));
-    if (ahead > -half_len && ahead < params_.close_ahead && lateral < half_width + p.radius + 0.3) {
-      return 2;  // decelerate
+    const double along = d.dot(axis);
+    if (along > -half_len && std::fabs(models::det(axis, d)) < half_width + p.radius + params_.corridor_margin) {
+      gap = std::min(gap, along - half_len - p.radius);
     }
   }
-  return s.speed < scenario_.vehicle.max_speed - 1e-9 ? 0 : 1;
+  const double period = scenario_.simulation.planner_period;
+  const double vmax = scenario_.vehicle.max_speed;
+  // Distance covered over the next period at u and then braking every period to a stop.
+  const auto reach = [&](double u) {
+    double d = 0.0;
+    for (double v = u; v > 1e-12; v -= dv_) d += v * period;
+    return d;
+  };
+  const double room = gap - params_.stop_margin;
+  const double faster = std::min(vmax, s.speed + dv_);
+  if (s.speed < vmax - 1e-9 && reach(faster) <= room) return 0;  // accelerate
+  if (reach(s.speed) <= room) return 1;                          // maintain
+  return 2;                                                      // decelerate
 }
 
 }  // namespace porca::planners

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "models/motion_model.h"
@@ -51,8 +52,21 @@ struct DrivingPomdpParams {
   double collision_margin = 0.0;
   double action_penalty = -0.1;   ///< Per ACCELERATE or DECELERATE.
   double discount = 0.95;
-  /// m: the default policy decelerates for a pedestrian this close ahead of the footprint.
-  double close_ahead = 3.0;
+  /// m: the default policy (the rollouts' lower bound) keeps a speed from which it can still stop
+  /// this short of the nearest pedestrian ahead in its corridor. Small: it creeps up to people
+  /// standing in the way, into the range where PORCA pedestrians give way (and a rollout
+  /// learns that they do); large: rollouts stop far off and every approach looks hopeless.
+  double stop_margin = 0.2;
+  /// m: the corridor of that rule, beyond the footprint's half width plus the pedestrian's radius.
+  double corridor_margin = 0.3;
+  /// m, > 0 or infinity: in rollouts (the lower bound only; the tree always uses the full model),
+  /// pedestrians farther than this from the footprint walk straight to their intention
+  /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
+  /// Infinity: rollouts use the full model, the exact DESPOT lower bound. 3 m (the default) is an
+  /// approximation: 1.6-2.9x faster decisions (docs/PERFORMANCE.md); its effect on Table II is
+  /// measured against infinity in docs/TABLE2.md. Within 3 m is PORCA's responsibility ramp
+  /// (1.5 m) with room to spare: who can meet the vehicle within a rollout's 2 s starts near it.
+  double rollout_model_range = 3.0;
 };
 
 class DrivingPomdp {
@@ -74,6 +88,7 @@ class DrivingPomdp {
     std::vector<models::Agent> agents;
     std::vector<models::AgentUpdate> updates;
     std::vector<sim::Vec2> starts;  ///< Pedestrians' positions at the step's start.
+    std::vector<unsigned char> simulated;  ///< Rollouts: which pedestrians the model moves.
   };
   /// m/s: the pedestrians' speed limit inside the POMDP (models::Agent's default).
   static constexpr double kPedestrianMaxSpeed = 1.5;
@@ -84,12 +99,16 @@ class DrivingPomdp {
   int num_actions() const { return 3; }
   double discount() const { return params_.discount; }
   StepOutcome step(State& s, std::uint64_t random, int action, Scratch& scratch) const;
+  /// step() as rollouts see it: with a finite rollout_model_range, far pedestrians by Pref-Vel.
+  StepOutcome rollout_step(State& s, std::uint64_t random, int action, Scratch& scratch) const;
   /// Every action from `s` at once: pedestrians react to the vehicle's current speed, so they
   /// move the same under every action and are stepped once (next[a] equals step(s, a)).
   void step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                     Scratch& scratch) const;
   double upper_bound(const State& s) const;
   double leaf_value(const State& s) const;
+  /// The rollout policy: the fastest action after which braking every period still stops
+  /// stop_margin short of the nearest pedestrian ahead in the corridor (DECELERATE if none does).
   int default_action(const State& s) const;
 
   /// The reward of one step, for tests: speed after the step, the action, collided, at goal.
@@ -104,7 +123,7 @@ class DrivingPomdp {
   models::VehicleSweep sweep(double arc, double distance) const;
   /// The two halves of a step: the pedestrians' (scratch.starts gets where they began), then the
   /// vehicle's with the collision test, reward and observation.
-  void move_pedestrians(State& s, std::uint64_t random, Scratch& scratch) const;
+  void move_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout = false) const;
   StepOutcome move_vehicle(State& s, std::uint64_t random, int action,
                            const std::vector<sim::Vec2>& starts) const;
 

@@ -52,9 +52,12 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   Despot<DrivingPomdp> despot(pomdp, despot_params_);
   DespotStats ds;
   const int a = despot.search(particles_, rng.next(), &ds);
+  root_actions_ = despot.root_actions();
   stats_ = {};
   stats_.trials = ds.trials;
   stats_.nodes = ds.nodes;
+  stats_.expansion_steps = ds.particle_steps;
+  stats_.rollout_steps = ds.rollout_steps;
   stats_.depth = ds.max_depth;
   stats_.lower = ds.lower;
   stats_.upper = ds.upper;

@@ -25,6 +25,8 @@ class PomdpPlanner final : public sim::Planner {
   sim::DecisionStats last_stats() const override { return stats_; }
 
   const IntentionBelief& belief() const { return belief_; }
+  /// The root's actions of the last decision with their bounds (0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE).
+  const std::vector<Despot<DrivingPomdp>::ActionBounds>& root_actions() const { return root_actions_; }
 
  private:
   std::string name_;
@@ -35,6 +37,7 @@ class PomdpPlanner final : public sim::Planner {
   IntentionBelief belief_;
   sim::DecisionStats stats_;
   std::vector<DrivingPomdp::State> particles_;
+  std::vector<Despot<DrivingPomdp>::ActionBounds> root_actions_;
 };
 
 }  // namespace porca::planners
