@@ -1,6 +1,7 @@
 // The driving POMDP against the world it plans for: one clock (the same order of reactions and
 // moves), the same collision test, the same vehicle noise.
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -155,6 +156,68 @@ TEST(DrivingPomdp, ACrossingBetweenStepEndsIsACollision) {
   EXPECT_FALSE(pomdp.collides(st));  // the end state alone shows nothing
   EXPECT_TRUE(out.terminal);
   EXPECT_LT(out.reward, -500.0);
+}
+
+}  // namespace
+}  // namespace porca::testing
+
+namespace porca::testing {
+namespace {
+
+TEST(DrivingPomdp, TheRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
+  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
+      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  const planners::DrivingPomdp pomdp(s, *model, path, {});
+  planners::DrivingPomdp::State st;
+  st.arc = 2.0;
+  const double front = 2.0 + 0.77;
+  // Nobody ahead: accelerate, and maintain at v_max.
+  EXPECT_EQ(pomdp.default_action(st), 0);
+  st.speed = 1.0;
+  EXPECT_EQ(pomdp.default_action(st), 1);
+  // Someone standing in the way 0.9 m ahead of the front: at 1 m/s the next period and the
+  // braking after it cover 0.33 + 0.67/3 + 0.33/3 = 0.67 m: maintain is still safe, 0.5 m is not.
+  st.pedestrians = {{{front + 0.3 + 0.9, 0.1}, {0, 0}, 1.0, 0.3, static_cast<int>(s.goals.size())}};
+  EXPECT_EQ(pomdp.default_action(st), 1);
+  st.pedestrians[0].position.x() = front + 0.3 + 0.5;
+  EXPECT_EQ(pomdp.default_action(st), 2);
+  // From a standstill it creeps on while the stop still fits: one period at 0.33 m/s (0.11 m).
+  st.speed = 0.0;
+  st.pedestrians[0].position.x() = front + 0.3 + 0.35;
+  EXPECT_EQ(pomdp.default_action(st), 0);
+  st.pedestrians[0].position.x() = front + 0.3 + 0.25;
+  EXPECT_EQ(pomdp.default_action(st), 1);
+  // Beside the corridor: ignored.
+  st.pedestrians[0].position = {front + 0.5, 0.435 + 0.3 + 0.35};
+  EXPECT_EQ(pomdp.default_action(st), 0);
+}
+
+TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
+  const sim::Scenario s = sparse_scene("porca");
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams exact;
+  exact.rollout_model_range = std::numeric_limits<double>::infinity();
+  planners::DrivingPomdpParams near = exact;
+  near.rollout_model_range = 2.0;  // pedestrian 0 is 1.5 m from the footprint, pedestrian 1 farther
+  const planners::DrivingPomdp a(s, *model, path, exact), b(s, *model, path, near);
+  planners::DrivingPomdp::State st;
+  st.speed = 0.5;
+  st.pedestrians = {{{2.6, 0.9}, {-0.8, 0}, 1.0, 0.3, 0}, {{6.0, 2.5}, {-0.6, -0.6}, 1.0, 0.3, 0}};
+  planners::DrivingPomdp::Scratch scratch;
+  auto s1 = st, s2 = st, s3 = st;
+  a.step(s1, 5, 1, scratch);
+  a.rollout_step(s2, 5, 1, scratch);
+  b.rollout_step(s3, 5, 1, scratch);
+  EXPECT_EQ(s1.pedestrians[0].position, s2.pedestrians[0].position);
+  EXPECT_EQ(s1.pedestrians[1].position, s2.pedestrians[1].position);
+  // Within 2 m: the model; beyond: straight toward its goal at 1.2 m/s.
+  EXPECT_EQ(s1.pedestrians[0].position, s3.pedestrians[0].position);
+  const sim::Vec2 goal = s.goals[0];
+  const sim::Vec2 expected = (goal - st.pedestrians[1].position).normalized() * 1.2;
+  EXPECT_NEAR((s3.pedestrians[1].velocity - expected).norm(), 0.0, 1e-12);
 }
 
 }  // namespace
