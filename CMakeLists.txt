@@ -22,6 +22,11 @@ find_package(box2d REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(MPI COMPONENTS CXX QUIET)
+option(PORCA_MPI "Build the MPI runner of porca bench (on when CMake finds MPI)" ${MPI_CXX_FOUND})
+if(PORCA_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "PORCA_MPI is on but no MPI was found: apt-get install libopenmpi-dev openmpi-bin")
+endif()
 
 # Flags for our own targets only (third-party headers come in as SYSTEM includes).
 # No -ffast-math, no -march=native: results must be the same on every machine of the kind,

@@ -70,12 +70,31 @@ void add_bench_commands(CLI::App& app) {
   b->add_option("--param", c->params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
   b->add_option("--set", c->set, "Scenario field FIELD=VALUE, e.g. crowd.generators.0.count=20 (repeatable)");
   b->add_flag("--quiet", *quiet, "No progress on stderr");
+  b->add_option("--shard", c->shard, "Run only shard K/N of the jobs into --out (join shards with porca merge)");
+  b->add_flag("--mpi", c->mpi, "Run under mpirun: rank 0 hands out the jobs to the other ranks");
   b->callback([c, scen, plan, quiet] {
     bench::BenchConfig cfg = *c;
     if (!scen->empty()) cfg.scenarios = split_list(*scen, "--scenarios");
     if (!plan->empty()) cfg.planners = split_list(*plan, "--planners");
     cfg.progress = !*quiet;
-    print_table(bench::run_bench(cfg));
+    const auto summary = bench::run_bench(cfg);
+    if (summary.is_null()) return;  // an MPI worker rank
+    if (summary.contains("shard")) {
+      std::cout << summary.dump() << "\n";
+      return;
+    }
+    print_table(summary);
+  });
+
+  auto merge_dirs = std::make_shared<std::vector<std::string>>();
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_quiet = std::make_shared<bool>(false);
+  CLI::App* mg = app.add_subcommand("merge", "Join the shard directories of one porca bench --shard plan into one run");
+  mg->add_option("dirs", *merge_dirs, "Shard directories (every K of N)")->required();
+  mg->add_option("--out", *merge_out, "The joined run's directory (new)")->required();
+  mg->add_flag("--quiet", *merge_quiet, "No progress on stderr");
+  mg->callback([merge_dirs, merge_out, merge_quiet] {
+    print_table(bench::merge_shards(*merge_dirs, *merge_out, !*merge_quiet));
   });
 
   auto s = std::make_shared<bench::SweepConfig>();

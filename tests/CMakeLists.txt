@@ -49,3 +49,7 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 # The world's contact counter against an independent replay of its traces (Python, no deps).
 add_test(NAME TraceReplay.ContactsAgreeWithAnIndependentReplay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/trace_replay_test.sh $<TARGET_FILE:porca>)
+
+# porca bench under mpirun and as shards joined by porca merge: the same as one process.
+add_test(NAME Distributed.MpiAndShardsEqualOneProcess
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/distributed_test.sh $<TARGET_FILE:porca>)

@@ -16,8 +16,11 @@
 #include <set>
 #include <sstream>
 
-#include "bench/directory_lock.h"
+#include "bench/mpi_runner.h"
+#include "bench/plan.h"
+#include "bench/store.h"
 #include "bench/summary.h"
+#include "sim/json_reader.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
@@ -50,15 +53,6 @@ std::string source_version() {
 
 namespace {
 
-std::string file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash_name(s.str())));
-  return buf;
-}
-
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long long t = std::llround(s);
@@ -66,12 +60,6 @@ std::string hms(double s) {
   std::snprintf(buf, sizeof buf, "%lldh%02lldm%02llds", t / 3600, (t / 60) % 60, t % 60);
   return buf;
 }
-
-struct Job {
-  std::size_t scenario;
-  std::string planner;
-  long long trial;
-};
 
 class Progress {
  public:
@@ -112,272 +100,255 @@ class Progress {
 
 }  // namespace
 
-nlohmann::json run_bench(const BenchConfig& c) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  if (c.trials < 1 || c.trials > kMaxTrials) {
-    throw InputError("--trials " + std::to_string(c.trials) + ": expected an integer in [1, " +
-                     std::to_string(kMaxTrials) + "]");
-  }
-  if (c.threads < 0 || c.threads > kMaxThreads) {
-    throw InputError("--threads " + std::to_string(c.threads) + ": expected an integer in [0, " +
-                     std::to_string(kMaxThreads) + "] (0: every core)");
-  }
+namespace {
 
-  // Scenarios.
-  std::vector<std::string> files;
-  for (const auto& s : c.scenarios) {
-    if (s == "all") {
-      for (const auto& f : sim::shipped_scenarios()) files.push_back(f);
-    } else {
-      files.push_back(sim::resolve_scenario_path(s));
-    }
-  }
-  if (files.empty()) throw InputError("--scenarios: no scenario given");
-  std::vector<sim::ScenarioSetting> settings;
-  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
-  std::vector<std::unique_ptr<sim::Scenario>> scenarios;
-  std::set<std::string> names;
-  for (const auto& f : files) {
-    scenarios.push_back(std::make_unique<sim::Scenario>(sim::load_scenario(f, settings)));
-    if (!names.insert(scenarios.back()->name).second) {
-      throw InputError("--scenarios: scenario '" + scenarios.back()->name + "' given twice");
-    }
-  }
-  // Planners, POMDP-PORCA first (Const-Speed is matched to it), Const-Speed last.
-  std::vector<std::string> planners;
-  const auto known = planners::planner_names();
-  for (const auto& p : c.planners) {
-    if (p == "all") {
-      for (const auto& k : known) planners.push_back(k);
-      continue;
-    }
-    if (std::find(known.begin(), known.end(), p) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError("--planners: unknown planner '" + p + "' (planners: " + list + ")");
-    }
-    planners.push_back(p);
-  }
-  {
-    std::vector<std::string> unique;
-    for (const auto& p : planners) {
-      if (std::find(unique.begin(), unique.end(), p) == unique.end()) unique.push_back(p);
-    }
-    planners = unique;
-  }
-  planners::PlannerParams params;
-  for (const auto& item : c.params) params.add(item);
-  planners::validate_params(params);
-  for (const auto& [key, value] : params.values()) {
-    const std::string planner = key.substr(0, key.find('.'));
-    if (std::find(planners.begin(), planners.end(), planner) == planners.end()) {
-      throw InputError("--param " + key + "=" + value + ": planner '" + planner + "' is not in this run (--planners)");
-    }
-  }
-  const bool has_porca = std::find(planners.begin(), planners.end(), "pomdp-porca") != planners.end();
-  const bool match_speed = has_porca && !params.has("const-speed.speed");
-
-  // The resolved configuration: what a resume must match.
-  nlohmann::json config;
-  config["scenarios"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    config["scenarios"].push_back({{"name", scenarios[i]->name}, {"file", files[i]},
-                                   {"sha", file_hash(files[i])}});
-  }
-  config["planners"] = planners;
-  config["trials"] = c.trials;
-  config["seed"] = c.seed;
-  config["params"] = params.values();
-  config["const_speed_matched_to_pomdp_porca"] = match_speed;
-  if (!settings.empty()) {
-    config["set"] = nlohmann::json::array();
-    for (const auto& st : settings) config["set"].push_back(st.text());
-  }
-  if (!c.extra.empty()) config["extra"] = c.extra;
-
-  // The path planner and initial paths, once per scenario (may throw: no path), before the
-  // output directory is touched.
-  std::vector<std::unique_ptr<planners::ScenarioContext>> contexts;
-  for (const auto& s : scenarios) contexts.push_back(std::make_unique<planners::ScenarioContext>(*s));
-
-  // Output directory, locked for the whole run.
-  const fs::path dir(c.out);
-  std::error_code ec;
-  const fs::path manifest_path = dir / "manifest.json";
-  const fs::path trials_path = dir / "trials.jsonl";
-  std::map<std::tuple<std::string, std::string, long long>, sim::TrialResult> done;
-  std::vector<std::string> kept_lines;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw InputError("--out " + c.out + ": exists and is not a directory");
-  }
-  if (!c.resume && fs::is_directory(dir, ec) && !directory_is_empty(dir.string())) {
-    throw InputError("--out " + c.out + ": directory is not empty (use --resume to continue the run in it, or a new directory)");
-  }
-  if (c.resume && !fs::is_regular_file(manifest_path, ec)) {
-    throw InputError("--resume: " + manifest_path.string() + " not found (nothing to resume)");
-  }
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + c.out + ": cannot create the directory (" + ec.message() + ")");
-  const DirectoryLock lock(dir.string(), "--out");
-  if (c.resume) {
-    nlohmann::json old;
-    try {
-      std::ifstream in(manifest_path);
-      old = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      throw InputError("--resume: " + manifest_path.string() + " is not valid JSON");
-    }
-    if (!old.is_object() || !old.contains("config") || old["config"] != config) {
-      throw InputError("--resume: " + manifest_path.string() +
-                       " was written for another configuration (scenarios, planners, trials, seed "
-                       "or params differ); use a new --out");
-    }
-    std::ifstream in(trials_path);
-    std::string line;
-    while (std::getline(in, line)) {
-      try {
-        const auto j = nlohmann::json::parse(line);
-        const auto r = sim::TrialResult::from_json(j);
-        done.emplace(std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>()), r);
-        kept_lines.push_back(line);
-      } catch (const std::exception&) {
-        // A line cut by a kill: that trial runs again.
-      }
-    }
-  } else if (!directory_is_empty(dir.string())) {  // filled between the check and the lock
-    throw InputError("--out " + c.out + ": directory is not empty (use --resume to continue the run in it, or a new directory)");
-  }
-  {
-    const fs::path probe = dir / ".write-test";
-    std::ofstream t(probe);
-    if (!t) throw InputError("--out " + c.out + ": directory is not writable");
-    t.close();
-    fs::remove(probe, ec);
-  }
-
+nlohmann::json base_manifest(const BenchPlan& plan, const nlohmann::json& config, int threads, int ranks) {
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
-  const int threads = c.threads > 0 ? c.threads : omp_get_max_threads();
-  nlohmann::json manifest;
-  manifest["config"] = config;
-  manifest["version"] = source_version();
-  manifest["compiler"] = std::string("g++ ") + __VERSION__;
-  manifest["threads"] = threads;
-  manifest["host"] = host;
-  manifest["trial_seed"] = "trial_seed(seed, scenario name, trial) in src/sim/rng.h";
-  manifest["status"] = "running";
-  manifest["started"] = static_cast<long long>(std::time(nullptr));
-  write_file_atomically(manifest_path.string(), manifest.dump(2) + "\n");
-  // Rewrite the kept lines (a cut last line is dropped), then append.
-  {
-    std::string text;
-    for (const auto& l : kept_lines) text += l + "\n";
-    write_file_atomically(trials_path.string(), text);
-  }
-  FILE* out = std::fopen(trials_path.string().c_str(), "a");
-  if (!out) throw InputError(trials_path.string() + ": cannot open for appending");
+  nlohmann::json m;
+  m["config"] = config;
+  m["request_hash"] = plan.request_hash();
+  m["version"] = source_version();
+  m["compiler"] = std::string("g++ ") + __VERSION__;
+  m["threads"] = threads;
+  if (ranks > 0) m["mpi_ranks"] = ranks;
+  m["host"] = host;
+  m["trial_seed"] = "trial_seed(seed, scenario name, trial) in src/sim/rng.h";
+  m["status"] = "running";
+  m["started"] = static_cast<long long>(std::time(nullptr));
+  return m;
+}
 
-  // Jobs in two phases: everything but matched Const-Speed, then Const-Speed.
-  std::vector<Job> phase_a, phase_b;
-  for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    for (const auto& p : planners) {
-      for (long long i = 0; i < c.trials; ++i) {
-        if (done.count({scenarios[s]->name, p, i})) continue;
-        (p == "const-speed" && match_speed ? phase_b : phase_a).push_back({s, p, i});
-      }
-    }
+/// The jobs of `phase` that the store does not hold yet (and, for a shard, that it owns).
+std::vector<Job> pending(const BenchPlan& plan, const TrialStore& store, int phase, const Shard& shard) {
+  std::vector<Job> out;
+  const auto all = plan.jobs(phase);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (phase == 0 && shard.active() && !shard.owns(i)) continue;
+    const Job& j = all[i];
+    if (!store.find(plan.scenarios()[j.scenario]->name, j.planner, j.trial)) out.push_back(j);
   }
-  const long long total = static_cast<long long>(scenarios.size() * planners.size()) * c.trials;
-  Progress progress(total, static_cast<long long>(done.size()), c.progress);
-  std::map<std::string, double> matched_speed;
+  return out;
+}
 
-  const auto run_jobs = [&](const std::vector<Job>& jobs) {
-    std::string error;
+/// The local runner: jobs across threads (OpenMP, dynamic: trials differ 1000x in cost).
+void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedTable& speeds, int threads,
+               TrialStore& store, Progress& progress) {
+  std::string error;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-      const Job& job = jobs[k];
-      const sim::Scenario& sc = *scenarios[job.scenario];
-      try {
-        planners::PlannerParams p = params;
-        if (job.planner == "const-speed" && matched_speed.count(sc.name)) {
-          p.set("const-speed.speed", format_double(matched_speed.at(sc.name)));
-        }
-        const std::uint64_t seed = trial_seed(c.seed, sc.name, static_cast<std::uint64_t>(job.trial));
-        const sim::TrialResult r = planners::run_named_trial(*contexts[job.scenario], job.planner, p, seed);
-        nlohmann::json j = r.to_json();
-        j["trial"] = job.trial;
-        if (job.planner == "const-speed") j["const_speed"] = p.number("const-speed", "speed", sc.vehicle.default_speed, 0, 1e9);
-        const std::string line = j.dump() + "\n";
-#pragma omp critical(porca_bench_out)
-        {
-          std::fwrite(line.data(), 1, line.size(), out);
-          std::fflush(out);
-          done.emplace(std::make_tuple(sc.name, job.planner, job.trial), r);
-          progress.tick();
-        }
-      } catch (const std::exception& e) {
-#pragma omp critical(porca_bench_out)
-        if (error.empty()) error = sc.name + "/" + job.planner + " trial " + std::to_string(job.trial) + ": " + e.what();
-      }
-    }
-    if (!error.empty()) {
-      std::fclose(out);
-      // Finished trials stay in trials.jsonl: --resume continues once the cause is fixed.
-      manifest["status"] = "failed";
-      manifest["error"] = error;
-      write_file_atomically(manifest_path.string(), manifest.dump(2) + "\n");
-      throw InputError(error);
-    }
-  };
-  run_jobs(phase_a);
-  if (match_speed) {
-    for (const auto& s : scenarios) {
-      double sum = 0.0;
-      long long n = 0;
-      for (long long i = 0; i < c.trials; ++i) {
-        const auto it = done.find({s->name, "pomdp-porca", i});
-        if (it != done.end() && it->second.reached_goal) {
-          sum += it->second.mean_speed;
-          ++n;
-        }
-      }
-      matched_speed[s->name] = n > 0 ? std::min(s->vehicle.max_speed, sum / static_cast<double>(n))
-                                     : s->vehicle.default_speed;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& job = jobs[k];
+    const std::string& name = plan.scenarios()[job.scenario]->name;
+    try {
+      const auto [line, r] = plan.run_job(job, speeds);
+      store.add(line, name, job.planner, job.trial, r);
+#pragma omp critical(porca_bench_progress)
+      progress.tick();
+    } catch (const std::exception& e) {
+#pragma omp critical(porca_bench_progress)
+      if (error.empty()) error = name + "/" + job.planner + " trial " + std::to_string(job.trial) + ": " + e.what();
     }
   }
-  run_jobs(phase_b);
-  std::fclose(out);
+  if (!error.empty()) throw InputError(error);
+}
 
-  // Summary in (scenario, planner, trial) order.
+/// Runs the jobs with the chosen runner; on failure the manifest says so (finished trials stay:
+/// --resume continues once the cause is fixed).
+void execute(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedTable& speeds, int threads,
+             MpiMaster* mpi, TrialStore& store, Progress& progress, nlohmann::json& manifest) {
+  try {
+    if (mpi) {
+      mpi->run(jobs, speeds, [&](const Job& j, const std::string& line, const sim::TrialResult& r) {
+        store.add(line, plan.scenarios()[j.scenario]->name, j.planner, j.trial, r);
+        progress.tick();
+      });
+    } else {
+      run_local(plan, jobs, speeds, threads, store, progress);
+    }
+  } catch (const InputError& e) {
+    manifest["status"] = "failed";
+    manifest["error"] = e.what();
+    store.write_manifest(manifest);
+    throw;
+  }
+}
+
+/// Table II from the store, in plan order: summary.json, summary.csv, the manifest completed.
+nlohmann::json finish(const BenchPlan& plan, TrialStore& store, const SpeedTable& speeds, nlohmann::json& manifest,
+                      std::chrono::steady_clock::time_point wall_start, bool resumed) {
   std::vector<sim::TrialResult> results;
   std::vector<std::pair<std::string, std::string>> order;
-  for (const auto& s : scenarios) {
-    for (const auto& p : planners) {
+  for (const auto& s : plan.scenarios()) {
+    for (const auto& p : plan.planners()) {
       order.emplace_back(s->name, p);
-      for (long long i = 0; i < c.trials; ++i) results.push_back(done.at({s->name, p, i}));
+      for (long long i = 0; i < plan.trials(); ++i) results.push_back(*store.find(s->name, p, i));
     }
   }
   nlohmann::json summary = summarize(results, order);
   for (auto& row : summary["rows"]) {
     if (row["planner"] == "const-speed") {
       const std::string sn = row["scenario"];
-      row["const_speed"] = matched_speed.count(sn) ? nlohmann::json(matched_speed[sn]) : nlohmann::json(nullptr);
+      row["const_speed"] = speeds.count(sn) ? nlohmann::json(speeds.at(sn)) : nlohmann::json(nullptr);
     }
   }
-  if (!c.extra.empty()) summary["extra"] = c.extra;
-  write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
-  write_file_atomically((dir / "summary.csv").string(), summary_csv(summary));
+  if (plan.config().contains("extra")) summary["extra"] = plan.config()["extra"];
+  store.write("summary.json", summary.dump(2) + "\n");
+  store.write("summary.csv", summary_csv(summary));
   manifest["status"] = "complete";
-  manifest["const_speed_speeds"] = matched_speed;
+  manifest["const_speed_speeds"] = speeds;
   manifest["finished"] = static_cast<long long>(std::time(nullptr));
   manifest["wall_time_s_this_invocation"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   double cpu_sum = 0.0;
   for (const auto& r : results) cpu_sum += r.wall_time_s;
   manifest["trial_wall_time_s_sum"] = cpu_sum;
-  manifest["resumed"] = c.resume;
-  write_file_atomically(manifest_path.string(), manifest.dump(2) + "\n");
+  manifest["resumed"] = resumed;
+  store.write_manifest(manifest);
   return summary;
+}
+
+}  // namespace
+
+nlohmann::json run_bench(const BenchConfig& c) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Shard shard = c.shard.empty() ? Shard{} : parse_shard(c.shard, "--shard");
+  if (c.mpi && shard.active()) throw InputError("--mpi with --shard: use one or the other");
+  MpiSession session(c.mpi);  // throws InputError when this porca has no MPI
+  const BenchPlan plan(c);
+  if (session.rank() > 0) {
+    run_mpi_worker(plan);
+    return nullptr;
+  }
+  nlohmann::json config = plan.config();
+  if (shard.active()) config["shard"] = shard.text();
+  TrialStore store(c.out, config, c.resume);
+  const int threads = c.mpi ? 1 : (c.threads > 0 ? c.threads : omp_get_max_threads());
+  nlohmann::json manifest = base_manifest(plan, config, threads, c.mpi ? session.size() : 0);
+  store.write_manifest(manifest);
+  std::unique_ptr<MpiMaster> master = c.mpi ? std::make_unique<MpiMaster>(plan) : nullptr;
+
+  const long long planned = shard.active() ? static_cast<long long>(plan.jobs(0).size() / static_cast<std::size_t>(shard.n)) + 1
+                                           : plan.total_jobs();
+  Progress progress(planned, static_cast<long long>(store.size()), c.progress);
+  execute(plan, pending(plan, store, 0, shard), {}, threads, master.get(), store, progress, manifest);
+  if (shard.active()) {  // the matched Const-Speed trials and the summary come with porca merge
+    manifest["status"] = "complete";
+    manifest["finished"] = static_cast<long long>(std::time(nullptr));
+    store.write_manifest(manifest);
+    return {{"shard", shard.text()}, {"trials", store.size()}};
+  }
+  const SpeedTable speeds =
+      plan.matched_speeds([&](const std::string& s, const std::string& p, long long i) { return store.find(s, p, i); });
+  execute(plan, pending(plan, store, 1, shard), speeds, threads, master.get(), store, progress, manifest);
+  if (master) master->stop();
+  return finish(plan, store, speeds, manifest, wall_start, c.resume);
+}
+
+nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool show_progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (dirs.empty()) throw InputError("porca merge: give the shard directories");
+  // Every shard: a complete shard of one plan.
+  nlohmann::json config;
+  std::string hash;
+  long long n = 0;
+  std::map<long long, std::string> by_k;
+  for (const auto& d : dirs) {
+    const std::string mf = (fs::path(d) / "manifest.json").string();
+    const auto m = read_json_file(mf);
+    if (!m.is_object() || !m.contains("config") || !m["config"].is_object() || !m["config"].contains("shard") ||
+        !m.contains("request_hash") || !m["request_hash"].is_string()) {
+      throw InputError(mf + ": not the manifest of a porca bench --shard run");
+    }
+    if (m.value("status", "") != "complete") {
+      throw InputError(mf + ": the shard is not complete (status " + m.value("status", "?") + "; finish it with --resume)");
+    }
+    const Shard s = parse_shard(m["config"]["shard"].get<std::string>(), mf + ": /config/shard");
+    nlohmann::json c = m["config"];
+    c.erase("shard");
+    if (config.is_null()) {
+      config = c;
+      hash = m["request_hash"].get<std::string>();
+      n = s.n;
+    } else if (c != config || m["request_hash"] != hash) {
+      throw InputError(mf + ": a shard of another plan (its request hash " + m["request_hash"].get<std::string>() +
+                       " is not " + hash + ")");
+    } else if (s.n != n) {
+      throw InputError(mf + ": shard " + s.text() + " of " + std::to_string(s.n) + ", the others of " + std::to_string(n));
+    }
+    if (!by_k.emplace(s.k, d).second) {
+      throw InputError("porca merge: shard " + s.text() + " given twice (" + by_k[s.k] + " and " + d + ")");
+    }
+  }
+  std::string missing;
+  for (long long k = 1; k <= n; ++k) {
+    if (!by_k.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (!missing.empty()) throw InputError("porca merge: shards missing: " + missing);
+
+  // The plan again, from the shards' configuration (the scenario files must be unchanged).
+  BenchConfig bc;
+  bc.scenarios.clear();
+  for (const auto& s : config.at("scenarios")) bc.scenarios.push_back(s.at("file").get<std::string>());
+  bc.planners = config.at("planners").get<std::vector<std::string>>();
+  bc.trials = config.at("trials").get<long long>();
+  bc.seed = config.at("seed").get<std::uint64_t>();
+  for (const auto& [k, v] : config.at("params").items()) bc.params.push_back(k + "=" + v.get<std::string>());
+  if (config.contains("set")) bc.set = config["set"].get<std::vector<std::string>>();
+  if (config.contains("extra")) bc.extra = config["extra"];
+  const BenchPlan plan(bc);
+  if (plan.request_hash() != hash) {
+    throw InputError("porca merge: the shards' plan " + hash + " is not this checkout's (" + plan.request_hash() +
+                     "): a scenario file changed since they ran");
+  }
+  // Every trial line in the shard that owns it, once; every phase-0 job present.
+  const auto phase0 = plan.jobs(0);
+  std::map<std::tuple<std::string, std::string, long long>, std::size_t> index;
+  for (std::size_t i = 0; i < phase0.size(); ++i) {
+    index[{plan.scenarios()[phase0[i].scenario]->name, phase0[i].planner, phase0[i].trial}] = i;
+  }
+  std::vector<std::pair<std::string, sim::TrialResult>> lines;
+  std::vector<std::tuple<std::string, std::string, long long>> keys;
+  std::set<std::size_t> seen;
+  for (const auto& [k, d] : by_k) {
+    const Shard s{k, n};
+    std::ifstream in(fs::path(d) / "trials.jsonl");
+    std::string line;
+    long long number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      const std::string where = (fs::path(d) / "trials.jsonl").string() + ":" + std::to_string(number);
+      nlohmann::json j;
+      sim::TrialResult r;
+      try {
+        j = nlohmann::json::parse(line);
+        r = sim::TrialResult::from_json(j);
+      } catch (const std::exception&) {
+        throw InputError(where + ": not a trial record");
+      }
+      const auto key = std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>());
+      const auto it = index.find(key);
+      if (it == index.end() || !s.owns(it->second)) throw InputError(where + ": a trial this shard does not own");
+      if (!seen.insert(it->second).second) throw InputError(where + ": a trial recorded twice (shards overlap)");
+      lines.emplace_back(line, r);
+      keys.push_back(key);
+    }
+  }
+  if (seen.size() != phase0.size()) {
+    throw InputError("porca merge: " + std::to_string(phase0.size() - seen.size()) + " of " +
+                     std::to_string(phase0.size()) + " trials are missing from the shards");
+  }
+  TrialStore store(out, plan.config(), false);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    store.add(lines[i].first, std::get<0>(keys[i]), std::get<1>(keys[i]), std::get<2>(keys[i]), lines[i].second);
+  }
+  nlohmann::json manifest = base_manifest(plan, plan.config(), omp_get_max_threads(), 0);
+  manifest["merged_from"] = dirs;
+  store.write_manifest(manifest);
+  Progress progress(plan.total_jobs(), static_cast<long long>(store.size()), show_progress);
+  const SpeedTable speeds =
+      plan.matched_speeds([&](const std::string& s, const std::string& p, long long i) { return store.find(s, p, i); });
+  execute(plan, pending(plan, store, 1, Shard{}), speeds, omp_get_max_threads(), nullptr, store, progress, manifest);
+  return finish(plan, store, speeds, manifest, wall_start, false);
 }
 
 }  // namespace porca::bench

@@ -1,7 +1,9 @@
-// The benchmark: every scenario against every planner, many trials each, in parallel across
-// trials (OpenMP), resumable, writing trials.jsonl, summary.json/.csv and manifest.json
-// (docs/METRICS.md). The same numbers at any thread count: a trial depends only on (scenario,
-// planner, parameters, trial seed), and the summary is computed in trial order.
+// The benchmark: every scenario against every planner, many trials each, resumable, writing
+// trials.jsonl, summary.json/.csv and manifest.json (docs/METRICS.md). In stages: the request is
+// resolved into a plan of jobs (bench/plan.h), a runner executes them (threads across trials here,
+// or MPI ranks, bench/mpi_runner.h), the store keeps them (bench/store.h), and the summary is
+// computed from the store in plan order. The same numbers at any thread, rank or shard count: a
+// trial depends only on (scenario, planner, parameters, trial seed).
 #pragma once
 
 #include <cstdint>
@@ -31,11 +33,21 @@ struct BenchConfig {
   bool progress = true;
   /// For sweeps: a label written into the manifest and each trial line.
   nlohmann::json extra = nlohmann::json::object();
+  /// "K/N": run only the K-th of N deterministic slices of the jobs (porca merge joins them).
+  std::string shard;
+  /// Run under MPI (mpirun): rank 0 owns the plan and the store, the others ask it for jobs.
+  bool mpi = false;
 };
 
-/// Runs (or resumes) a benchmark; returns the summary. Throws InputError for bad input before
-/// anything is written.
+/// Runs (or resumes) a benchmark; returns the summary (null on MPI ranks other than 0, and for a
+/// shard: {"shard", "trials"}). Throws InputError for bad input before anything is written.
 nlohmann::json run_bench(const BenchConfig& config);
+
+/// Joins shard directories of one plan into `out` (porca merge): checks they are one plan's
+/// complete, disjoint shards with no gap, runs the matched Const-Speed trials (they need every
+/// shard's POMDP-PORCA speeds) and writes what one process would have written. InputError on
+/// any mismatch, before `out` is created.
+nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool progress);
 
 /// git describe of the source tree, or "unknown".
 std::string source_version();

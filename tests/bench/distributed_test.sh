@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The benchmark beyond one process: `mpirun -n 3` (as root: --allow-run-as-root) and three
+# shards joined by `porca merge` must give, trial by trial and in the summary (timing aside),
+# what one process with one thread gives. Skips (exit 0 with a message) when mpirun is missing.
+set -euo pipefail
+porca=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+args=(--quiet --scenarios oncoming_crowd --planners const-speed,reactive,pomdp-porca --trials 3 --seed 7
+      --param pomdp-porca.scenarios=10 --param pomdp-porca.trials=10)
+"$porca" bench "${args[@]}" --threads 1 --out "$dir/one" > /dev/null
+for k in 1 2 3; do "$porca" bench "${args[@]}" --shard $k/3 --out "$dir/shard$k" > /dev/null; done
+"$porca" merge --quiet "$dir/shard1" "$dir/shard2" "$dir/shard3" --out "$dir/merged" > /dev/null
+runs=("$dir/merged")
+if command -v mpirun > /dev/null; then
+  mpirun -n 3 --oversubscribe --allow-run-as-root "$porca" bench "${args[@]}" --mpi --out "$dir/mpi" > /dev/null
+  runs+=("$dir/mpi")
+else
+  echo "distributed_test: mpirun not installed: the MPI run is skipped (apt-get install openmpi-bin libopenmpi-dev)"
+fi
+python3 - "$dir/one" "${runs[@]}" <<'PY'
+import json, sys
+TIMING = {"planning_ms", "wall_time_s", "realtime_factor", "timeouts"}
+def trials(d):
+    out = {}
+    for line in open(d + "/trials.jsonl"):
+        j = json.loads(line)
+        out[(j["scenario"], j["planner"], j["trial"])] = {k: v for k, v in j.items() if k not in TIMING}
+    return out
+def summary(d):
+    return [{k: v for k, v in r.items() if k not in ("planning_ms", "realtime_factor")} for r in json.load(open(d + "/summary.json"))["rows"]]
+ref = sys.argv[1]
+for d in sys.argv[2:]:
+    assert trials(d) == trials(ref), f"{d}: trials differ from one process"
+    assert summary(d) == summary(ref), f"{d}: summary differs from one process"
+    print(f"distributed_test: {d.rsplit('/', 1)[1]}: same trials and summary as one process")
+PY
