@@ -28,6 +28,7 @@ const std::vector<ParamInfo> kPomdpParams = {
     {"pedestrian_noise", "m, [0, 5]; default 0.1"},
     {"observation_cell", "m, (0, 10]; default 1"},
     {"collision_margin", "m, [0, 1]: closer to the footprint than this counts as a collision; default 0"},
+    {"rollout_stop_margin", "m, [0, 10]: the rollout policy keeps a speed from which it stops this short of the nearest pedestrian ahead; default 0.2"},
     {"rollout_model_range", "m, (0, 1000] or inf: in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; inf: exact); default 3"},
     {"belief_sigma", "m/s, (0, 10]; default 0.5"},
     {"belief_likelihood", "what an intention predicts in the belief update: pref-vel (walk straight to the goal) | model (the planner's motion model); default pref-vel"},
@@ -145,6 +146,7 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     p.pedestrian_noise = params.number(name, "pedestrian_noise", p.pedestrian_noise, 0.0, 5.0);
     p.observation_cell = params.number(name, "observation_cell", p.observation_cell, 1e-3, 10.0);
     p.collision_margin = params.number(name, "collision_margin", p.collision_margin, 0.0, 1.0);
+    p.stop_margin = params.number(name, "rollout_stop_margin", p.stop_margin, 0.0, 10.0);
     if (params.has(name + ".rollout_model_range") && params.values().at(name + ".rollout_model_range") == "inf") {
       p.rollout_model_range = std::numeric_limits<double>::infinity();
     } else {
