@@ -1,6 +1,7 @@
 #include "bench/planner_bench.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -21,7 +22,7 @@ namespace {
 /// Const-Speed that keeps what it was shown.
 class Recorder final : public sim::Planner {
  public:
-  explicit Recorder(double speed) : drive_(speed) {}
+  explicit Recorder(std::unique_ptr<sim::Planner> driver) : drive_(std::move(driver)) {}
   std::string_view name() const override { return "recorder"; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override {
     sim::Observation copy = obs;
@@ -30,13 +31,13 @@ class Recorder final : public sim::Planner {
     }
     copy.path = paths_.back().get();
     observations_.push_back(std::move(copy));
-    return drive_.decide(obs, rng);
+    return drive_->decide(obs, rng);
   }
   std::vector<sim::Observation> observations_;
   std::vector<std::shared_ptr<const sim::Path>> paths_;
 
  private:
-  planners::ConstSpeed drive_;
+  std::unique_ptr<sim::Planner> drive_;
 };
 
 double nearest_rank(std::vector<double> v, double q) {
@@ -55,10 +56,12 @@ std::vector<std::uint64_t> parse_seed_list(const std::string& text, const std::s
     return InputError(flag + " " + text + ": " + why + "; expected seeds or ranges like 1-5,8");
   };
   const auto number = [&](const std::string& s) {
-    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19) {
-      throw bad("'" + s + "' is not a seed in [0, 10^19)");
+    std::uint64_t v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+      throw bad("'" + s + "' is not a seed in [0, 2^64)");
     }
-    return static_cast<std::uint64_t>(std::stoull(s));
+    return v;
   };
   while (pos <= text.size()) {
     const std::size_t comma = std::min(text.find(',', pos), text.size());
@@ -124,11 +127,16 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   planners::validate_params(params);
   const planners::ScenarioContext context(scenario);
   (void)planners::make_planner(c.planner, context, params);  // bad names fail before recording
+  if (c.driver != "const-speed") (void)planners::make_planner(c.driver, context, params);
 
   std::vector<double> ms;
   double trials = 0.0, nodes = 0.0, expansion_steps = 0.0, rollout_steps = 0.0;
   for (const std::uint64_t seed : c.seeds) {
-    Recorder recorder(scenario.vehicle.default_speed);
+    // The situations: a trial driven by the recording planner (Const-Speed by default, so that
+    // they do not change when the planner under test does).
+    Recorder recorder(c.driver == "const-speed"
+                          ? std::make_unique<planners::ConstSpeed>(scenario.vehicle.default_speed)
+                          : planners::make_planner(c.driver, context, params));
     sim::run_trial(scenario, recorder, context.initial_path(), seed);
     auto& obs = recorder.observations_;
     if (c.decisions > 0 && obs.size() > static_cast<std::size_t>(c.decisions)) {
@@ -156,6 +164,7 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   nlohmann::json out;
   out["scenario"] = scenario.name;
   out["planner"] = c.planner;
+  out["recorded_with"] = c.driver;
   out["seeds"] = c.seeds;
   out["params"] = params.values();
   out["decisions"] = ms.size();

@@ -20,6 +20,8 @@ struct PlannerBenchConfig {
   long long decisions = 0;                             ///< Per seed, 0 = every one recorded.
   std::vector<std::string> params;                     ///< PLANNER.NAME=VALUE.
   int repeats = 1;  ///< Each sequence is fed this many times (fresh planners); all are timed.
+  /// The planner that drives the recorded trials (its own parameters from `params`).
+  std::string driver = "const-speed";
 };
 
 /// {"scenario", "planner", "seeds", "decisions", "ms": {median, p95, p99, max, mean},

@@ -15,8 +15,8 @@ namespace porca::planners {
 
 namespace {
 const std::vector<ParamInfo> kPomdpParams = {
-    {"scenarios", "K, [1, 100000]; default 100 (the paper's)"},
-    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 100"},
+    {"scenarios", "K, [1, 100000]; default 30 (the paper's 100 is a parameter away; docs/PERFORMANCE.md)"},
+    {"trials", "DESPOT trials per decision, [0, 1e7] (0: use time_per_move); default 50"},
     {"time_per_move", "s, [0, 60]: wall-clock budget when trials = 0; default 0.3"},
     {"max_depth", "D, [1, 500]; default 90"},
     {"rollout_depth", "default-policy steps at a new node, [0, 500]; default 6"},
@@ -28,8 +28,9 @@ const std::vector<ParamInfo> kPomdpParams = {
     {"pedestrian_noise", "m, [0, 5]; default 0.1"},
     {"observation_cell", "m, (0, 10]; default 1"},
     {"collision_margin", "m, [0, 1]: closer to the footprint than this counts as a collision; default 0"},
-    {"rollout_stop_margin", "m, [0, 10]: the rollout policy keeps a speed from which it stops this short of the nearest pedestrian ahead; default 0.2"},
-    {"rollout_model_range", "m, (0, 1000] or inf: in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; inf: exact); default 3"},
+    {"rollout_policy", "the default policy of the rollouts: brake-near (decelerate within 3 m of a pedestrian ahead) | stop-short (keep a speed that stops rollout_stop_margin short of them); default brake-near"},
+    {"rollout_stop_margin", "m, [0, 10]: stop-short's margin; default 0.2"},
+    {"rollout_model_range", "m, (0, 1000] or inf: in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation); default inf (exact)"},
     {"belief_sigma", "m/s, (0, 10]; default 0.5"},
     {"belief_likelihood", "what an intention predicts in the belief update: pref-vel (walk straight to the goal) | model (the planner's motion model); default pref-vel"},
     {"motion_model", "the model inside the POMDP: porca | orca | pref-vel | const-vel; default by planner"},
@@ -128,8 +129,8 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
   }
   if (name == "pomdp-porca" || name == "pomdp-pref-vel") {
     DespotParams d;
-    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 100, 1, 100000));
-    d.max_trials = params.integer(name, "trials", 100, 0, 10000000);
+    d.scenarios = static_cast<int>(params.integer(name, "scenarios", 30, 1, 100000));
+    d.max_trials = params.integer(name, "trials", 50, 0, 10000000);
     d.time_per_move = params.number(name, "time_per_move", 0.3, 0.0, 60.0);
     d.max_depth = static_cast<int>(params.integer(name, "max_depth", 90, 1, 500));
     d.rollout_depth = static_cast<int>(params.integer(name, "rollout_depth", 6, 0, 500));
@@ -147,6 +148,9 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
     p.observation_cell = params.number(name, "observation_cell", p.observation_cell, 1e-3, 10.0);
     p.collision_margin = params.number(name, "collision_margin", p.collision_margin, 0.0, 1.0);
     p.stop_margin = params.number(name, "rollout_stop_margin", p.stop_margin, 0.0, 10.0);
+    p.rollout_policy = params.choice(name, "rollout_policy", "brake-near", {"brake-near", "stop-short"}) == "stop-short"
+                           ? DrivingPomdpParams::RolloutPolicy::kStopShort
+                           : DrivingPomdpParams::RolloutPolicy::kBrakeNear;
     if (params.has(name + ".rollout_model_range") && params.values().at(name + ".rollout_model_range") == "inf") {
       p.rollout_model_range = std::numeric_limits<double>::infinity();
     } else {

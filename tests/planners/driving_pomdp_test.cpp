@@ -164,12 +164,29 @@ TEST(DrivingPomdp, ACrossingBetweenStepEndsIsACollision) {
 namespace porca::testing {
 namespace {
 
-TEST(DrivingPomdp, TheRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
+TEST(DrivingPomdp, TheBrakeNearRolloutPolicyBrakesWithinThreeMetres) {
   const auto s = scenario_from(corridor_json(nlohmann::json::parse(
       R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
   const auto model = models::make_motion_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
-  const planners::DrivingPomdp pomdp(s, *model, path, {});
+  const planners::DrivingPomdp pomdp(s, *model, path, {});  // the default policy
+  planners::DrivingPomdp::State st;
+  st.arc = 2.0;
+  EXPECT_EQ(pomdp.default_action(st), 0);
+  st.pedestrians = {{{2.0 + 0.77 + 2.9, 0.2}, {0, 0}, 1.0, 0.3, 0}};
+  EXPECT_EQ(pomdp.default_action(st), 2);
+  st.pedestrians[0].position.x() = 2.0 + 0.77 + 3.1;
+  EXPECT_EQ(pomdp.default_action(st), 0);
+}
+
+TEST(DrivingPomdp, TheStopShortRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
+  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
+      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams params;
+  params.rollout_policy = planners::DrivingPomdpParams::RolloutPolicy::kStopShort;
+  const planners::DrivingPomdp pomdp(s, *model, path, params);
   planners::DrivingPomdp::State st;
   st.arc = 2.0;
   const double front = 2.0 + 0.77;

@@ -206,6 +206,17 @@ int DrivingPomdp::default_action(const State& s) const {
   const sim::Vec2 axis(std::cos(pose.heading), std::sin(pose.heading));
   const double half_len = 0.5 * scenario_.vehicle.length;
   const double half_width = 0.5 * scenario_.vehicle.width;
+  if (params_.rollout_policy == DrivingPomdpParams::RolloutPolicy::kBrakeNear) {
+    for (const auto& p : s.pedestrians) {
+      const sim::Vec2 d = p.position - pose.position;
+      const double ahead = d.dot(axis) - half_len;
+      const double lateral = std::fabs(models::det(axis, d));
+      if (ahead > -half_len && ahead < params_.close_ahead && lateral < half_width + p.radius + params_.corridor_margin) {
+        return 2;  // decelerate
+      }
+    }
+    return s.speed < scenario_.vehicle.max_speed - 1e-9 ? 0 : 1;
+  }
   double gap = std::numeric_limits<double>::infinity();  // front edge to the nearest disc ahead
   for (const auto& p : s.pedestrians) {
     const sim::Vec2 d = p.position - pose.position;

@@ -52,21 +52,27 @@ struct DrivingPomdpParams {
   double collision_margin = 0.0;
   double action_penalty = -0.1;   ///< Per ACCELERATE or DECELERATE.
   double discount = 0.95;
-  /// m: the default policy (the rollouts' lower bound) keeps a speed from which it can still stop
-  /// this short of the nearest pedestrian ahead in its corridor. Small: it creeps up to people
-  /// standing in the way, into the range where PORCA pedestrians give way (and a rollout
-  /// learns that they do); large: rollouts stop far off and every approach looks hopeless.
+  /// The rollout policy (the default policy behind the lower bound):
+  ///  - kBrakeNear: DECELERATE while a pedestrian is within close_ahead ahead in the corridor,
+  ///    else ACCELERATE to v_max. The planner's policy since its first version (the default).
+  ///  - kStopShort: the fastest action after which braking every period still stops stop_margin
+  ///    short of the nearest pedestrian ahead in the corridor. It creeps up to people standing in
+  ///    the way, into the range where PORCA pedestrians give way; measured in docs/TABLE2.md.
+  enum class RolloutPolicy { kBrakeNear, kStopShort };
+  RolloutPolicy rollout_policy = RolloutPolicy::kBrakeNear;
+  /// m: kBrakeNear's distance ahead of the footprint.
+  double close_ahead = 3.0;
+  /// m: kStopShort's margin. Small: creeps close; large: stops far off.
   double stop_margin = 0.2;
   /// m: the corridor of that rule, beyond the footprint's half width plus the pedestrian's radius.
   double corridor_margin = 0.3;
   /// m, > 0 or infinity: in rollouts (the lower bound only; the tree always uses the full model),
   /// pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
-  /// Infinity: rollouts use the full model, the exact DESPOT lower bound. 3 m (the default) is an
-  /// approximation: 1.6-2.9x faster decisions (docs/PERFORMANCE.md); its effect on Table II is
-  /// measured against infinity in docs/TABLE2.md. Within 3 m is PORCA's responsibility ramp
-  /// (1.5 m) with room to spare: who can meet the vehicle within a rollout's 2 s starts near it.
-  double rollout_model_range = 3.0;
+  /// Infinity (the default): rollouts use the full model, the exact DESPOT lower bound. A finite
+  /// range is an approximation: 3 m made decisions 1.6-2.9x faster (docs/PERFORMANCE.md); 3 m
+  /// covers PORCA's responsibility ramp (1.5 m) with room to spare.
+  double rollout_model_range = std::numeric_limits<double>::infinity();
 };
 
 class DrivingPomdp {
@@ -107,8 +113,7 @@ class DrivingPomdp {
                     Scratch& scratch) const;
   double upper_bound(const State& s) const;
   double leaf_value(const State& s) const;
-  /// The rollout policy: the fastest action after which braking every period still stops
-  /// stop_margin short of the nearest pedestrian ahead in the corridor (DECELERATE if none does).
+  /// The rollout policy (params.rollout_policy).
   int default_action(const State& s) const;
 
   /// The reward of one step, for tests: speed after the step, the action, collided, at goal.
