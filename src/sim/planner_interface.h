@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/path.h"
 #include "sim/rng.h"
 #include "sim/scenario.h"
@@ -69,6 +71,9 @@ class Planner {
   virtual Command decide(const Observation& observation, Rng& rng) = 0;
   /// Statistics of the last decision.
   virtual DecisionStats last_stats() const { return {}; }
+  /// What a replay shows of the last decision (traces store it per decision), or null. The POMDP
+  /// planners: {"bounds": [[action, lower, upper], ...], "beliefs": [[id, [p per intention]], ...]}.
+  virtual nlohmann::json decision_info() const { return nullptr; }
 };
 
 }  // namespace porca::sim

@@ -104,7 +104,8 @@ void begin_trace(std::string& out, const Scenario& s, const std::string& planner
 }
 
 void append_step(std::string& out, bool first, const World& w, SpeedAction action,
-                 const std::vector<int>& hits, const std::vector<int>& contacts, const Path* new_path) {
+                 const std::vector<int>& hits, const std::vector<int>& contacts, const Path* new_path,
+                 const nlohmann::json& decision = nullptr) {
   if (!first) out += ",\n";
   out += "{\"t\":";
   append_double(out, w.time());
@@ -156,10 +157,19 @@ void append_step(std::string& out, bool first, const World& w, SpeedAction actio
     if (i) out += ',';
     append_int(out, contacts[i]);
   }
-  out += ']';
+  out += "],\"clearance\":";
+  if (std::isfinite(w.last_min_clearance())) {
+    append_double(out, w.last_min_clearance());
+  } else {
+    out += "null";
+  }
   if (new_path) {
     out += ",\"path\":";
     append_path(out, *new_path);
+  }
+  if (!decision.is_null()) {
+    out += ",\"decision\":";
+    out += decision.dump();
   }
   out += '}';
 }
@@ -264,7 +274,8 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
       r.distance_m += speed * dt;
       if (trace) {
         append_step(*trace, false, world, sub == 0 ? cmd.action : SpeedAction::kMaintain, hits,
-                    world.last_contacts(), sub == 0 ? replanned : nullptr);
+                    world.last_contacts(), sub == 0 ? replanned : nullptr,
+                    sub == 0 ? planner.decision_info() : nlohmann::json(nullptr));
       }
       if ((world.vehicle().pose.position - spec.goal).norm() <= spec.goal_tolerance) {
         r.reached_goal = true;

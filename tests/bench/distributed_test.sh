@@ -13,7 +13,13 @@ for k in 1 2 3; do "$porca" bench "${args[@]}" --shard $k/3 --out "$dir/shard$k"
 "$porca" merge --quiet "$dir/shard1" "$dir/shard2" "$dir/shard3" --out "$dir/merged" > /dev/null
 runs=("$dir/merged")
 if command -v mpirun > /dev/null; then
-  mpirun -n 3 --oversubscribe --allow-run-as-root "$porca" bench "${args[@]}" --mpi --out "$dir/mpi" > /dev/null
+  # Under AddressSanitizer, OpenMPI's own allocations that outlive MPI_Finalize are suppressed
+  # (openmpi.lsan.supp); its plugins stay loaded so that LeakSanitizer can name them.
+  supp="$(cd "$(dirname "$0")" && pwd)/openmpi.lsan.supp"
+  LSAN_OPTIONS="suppressions=$supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}" \
+  OMPI_MCA_mca_base_component_disable_dlclose=1 \
+    mpirun -n 3 --oversubscribe --allow-run-as-root -x LSAN_OPTIONS -x OMPI_MCA_mca_base_component_disable_dlclose \
+    "$porca" bench "${args[@]}" --mpi --out "$dir/mpi" > /dev/null
   runs+=("$dir/mpi")
 else
   echo "distributed_test: mpirun not installed: the MPI run is skipped (apt-get install openmpi-bin libopenmpi-dev)"

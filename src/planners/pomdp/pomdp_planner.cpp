@@ -23,7 +23,11 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
     near.resize(static_cast<std::size_t>(pomdp_params_.max_pedestrians));
   }
   std::vector<std::vector<double>> dist;
-  for (const auto& [d, i] : near) dist.push_back(belief_.distribution(obs.pedestrians[i].id));
+  nearest_ids_.clear();
+  for (const auto& [d, i] : near) {
+    dist.push_back(belief_.distribution(obs.pedestrians[i].id));
+    nearest_ids_.push_back(obs.pedestrians[i].id);
+  }
 
   // K scenarios from the factored belief.
   particles_.resize(static_cast<std::size_t>(despot_params_.scenarios));
@@ -64,6 +68,17 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   sim::Command c;
   c.action = speed_action(a);
   return c;
+}
+
+nlohmann::json PomdpPlanner::decision_info() const {
+  nlohmann::json info;
+  info["bounds"] = nlohmann::json::array();
+  for (const auto& b : root_actions_) info["bounds"].push_back({b.action, b.lower, b.upper});
+  info["beliefs"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < nearest_ids_.size() && k < kTracedBeliefs; ++k) {
+    info["beliefs"].push_back({nearest_ids_[k], belief_.distribution(nearest_ids_[k])});
+  }
+  return info;
 }
 
 }  // namespace porca::planners

@@ -23,6 +23,9 @@ class PomdpPlanner final : public sim::Planner {
   std::string_view name() const override { return name_; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
   sim::DecisionStats last_stats() const override { return stats_; }
+  /// The root's action bounds and the belief of the (at most kTracedBeliefs) nearest pedestrians.
+  nlohmann::json decision_info() const override;
+  static constexpr std::size_t kTracedBeliefs = 5;
 
   const IntentionBelief& belief() const { return belief_; }
   /// The root's actions of the last decision with their bounds (0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE).
@@ -38,6 +41,7 @@ class PomdpPlanner final : public sim::Planner {
   sim::DecisionStats stats_;
   std::vector<DrivingPomdp::State> particles_;
   std::vector<Despot<DrivingPomdp>::ActionBounds> root_actions_;
+  std::vector<int> nearest_ids_;  ///< The last decision's pedestrians, nearest first.
 };
 
 }  // namespace porca::planners
