@@ -259,7 +259,8 @@ TEST(World, GeneratedCrowdsKeepTheirGapsAndIntentions) {
   const auto s = sim::load_scenario(sim::resolve_scenario_path("stationary_crowd"));
   Rng rng(5);
   const auto crowd = sim::generate_crowd(s, rng);
-  ASSERT_EQ(crowd.size(), 40u);
+  ASSERT_EQ(crowd.size(), static_cast<std::size_t>(s.crowd.generators.at(0).count));
+  ASSERT_GT(crowd.size(), 1u);
   for (std::size_t i = 0; i < crowd.size(); ++i) {
     EXPECT_EQ(crowd[i].intention, sim::kStopIntention);
     for (std::size_t j = 0; j < i; ++j) {
