@@ -1,10 +1,13 @@
-// porca render: draws a trial trace as SVG (the drawing is bench/render.h).
+// porca render: draws a trial trace as SVG (bench/render.h); porca replay: one or two traces as
+// an animated, self-contained HTML page (bench/replay.h).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "bench/render.h"
+#include "bench/replay.h"
 #include "commands.h"
 #include "sim/crowd_file.h"
 #include "sim/json_reader.h"
@@ -29,6 +32,19 @@ void render(const RenderOptions& o) {
   write_file_atomically(o.out, bench::render_trace_svg(trace, o.style, o.path.empty() ? nullptr : &overlay, o.trace));
 }
 
+struct ReplayOptions {
+  std::vector<std::string> traces;
+  std::string out;
+  bool force = false;
+};
+
+void replay(const ReplayOptions& o) {
+  prepare_output_file(o.out, o.force, "-o");
+  std::vector<bench::ReplayTrace> traces;
+  for (const auto& file : o.traces) traces.push_back({read_json_file(file), file});
+  write_file_atomically(o.out, bench::replay_html(traces));
+}
+
 }  // namespace
 
 void add_render_commands(CLI::App& app) {
@@ -41,6 +57,16 @@ void add_render_commands(CLI::App& app) {
   r->add_option("--interval", o->style.interval, "Seconds between drawn vehicle footprints")
       ->check(CLI::Range(0.01, 3600.0));
   r->callback([o] { render(*o); });
+
+  auto p = std::make_shared<ReplayOptions>();
+  CLI::App* y = app.add_subcommand(
+      "replay", "Play one or two trial traces (porca run --trace) in a self-contained HTML page");
+  y->add_option("traces", p->traces, "One trace, or two to compare on one time line")
+      ->required()
+      ->expected(1, 2);
+  y->add_option("-o,--out", p->out, "HTML file to write")->required();
+  y->add_flag("--force", p->force, "Overwrite -o if it exists");
+  y->callback([p] { replay(*p); });
 }
 
 }  // namespace porca::cli

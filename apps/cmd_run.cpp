@@ -26,6 +26,8 @@ struct RunOptions {
   std::string scenario;
   std::string planner;
   std::uint64_t seed = 1;
+  std::int64_t bench_trial = -1;   ///< >= 0: the seed of this trial of a `porca bench` run.
+  std::uint64_t base_seed = 1;     ///< That run's --seed.
   std::string trace;
   double speed = 0.0;
   std::vector<std::string> params;
@@ -51,10 +53,12 @@ void run_one(const RunOptions& o) {
     if (o.planner != "const-speed") throw InputError("--speed: only for --planner const-speed");
     params.set("const-speed.speed", format_double(o.speed));
   }
+  const std::uint64_t seed =
+      o.bench_trial >= 0 ? trial_seed(o.base_seed, scenario.name, static_cast<std::uint64_t>(o.bench_trial)) : o.seed;
   if (!o.trace.empty()) prepare_output_file(o.trace, o.force, "--trace");
   std::string trace;
   const auto result =
-      planners::run_named_trial(scenario, o.planner, params, o.seed, o.trace.empty() ? nullptr : &trace);
+      planners::run_named_trial(scenario, o.planner, params, seed, o.trace.empty() ? nullptr : &trace);
   if (!o.trace.empty()) write_file_atomically(o.trace, trace);
   std::cout << result.to_json().dump() << "\n";
 }
@@ -107,7 +111,12 @@ void add_run_commands(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run one trial and print its metrics as one JSON line");
   run->add_option("--scenario", o->scenario, "Scenario name (scenarios/NAME.json) or file")->required();
   run->add_option("--planner", o->planner, "Planner name (see `porca list`)")->required();
-  run->add_option("--seed", o->seed, "Trial seed (the crowd and all noise derive from it)");
+  auto* seed = run->add_option("--seed", o->seed, "Trial seed (the crowd and all noise derive from it)");
+  run->add_option("--bench-trial", o->bench_trial,
+                  "Use the seed of trial K of a `porca bench` run (its seed: --base-seed) instead of --seed")
+      ->check(CLI::Range(static_cast<std::int64_t>(0), static_cast<std::int64_t>(100000)))
+      ->excludes(seed);
+  run->add_option("--base-seed", o->base_seed, "The --seed of the bench run that --bench-trial refers to (default 1)");
   run->add_option("--trace", o->trace, "Write every step of the trial to this JSON file");
   run->add_option("--speed", o->speed, "const-speed's speed, m/s (same as --param const-speed.speed=V)")
       ->check(CLI::PositiveNumber);

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev libgtest-dev
           librsvg2-bin
           libopenmpi-dev openmpi-bin                # porca bench --mpi (found by CMake when present)
-          clang libclang-rt-14-dev libomp-dev)      # the fuzz targets and the ThreadSanitizer build
+          clang libclang-rt-14-dev libomp-dev       # the fuzz targets and the ThreadSanitizer build
+          chromium)                                 # the porca replay browser test (headless)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -53,3 +53,9 @@ add_test(NAME TraceReplay.ContactsAgreeWithAnIndependentReplay
 # porca bench under mpirun and as shards joined by porca merge: the same as one process.
 add_test(NAME Distributed.MpiAndShardsEqualOneProcess
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/distributed_test.sh $<TARGET_FILE:porca>)
+
+# porca replay in headless chromium: the vehicle and a pedestrian drawn where the trace says
+# (pixel colours), the collision lists equal to the traces'. Skips when chromium is missing.
+add_test(NAME Replay.BrowserDrawsTheTrace
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/replay_browser_test.py $<TARGET_FILE:porca>)
+set_tests_properties(Replay.BrowserDrawsTheTrace PROPERTIES TIMEOUT 600)

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -140,6 +141,45 @@ TEST(HostileInput, MalformedTracesForRender) {
   trace["steps"][3]["pedestrians"][0] = json::array();
   expect_bad(run_porca("render " + dir.write("bad2.json", trace.dump()) + " -o " + dir.file("b.svg")), "malformed trace");
   EXPECT_FALSE(fs::exists(dir.file("a.svg")));
+}
+
+TEST(HostileInput, MalformedTracesForReplay) {
+  TempDir dir;
+  const std::string base = "run --scenario oncoming_crowd --planner pomdp-porca --param pomdp-porca.scenarios=5 "
+                           "--param pomdp-porca.trials=5 --seed 1 --trace ";
+  ASSERT_EQ(run_porca(base + dir.file("t.json")).status, 0);
+  const auto good = json::parse(read_text(dir.file("t.json")));
+  ASSERT_EQ(run_porca("replay " + dir.file("t.json") + " -o " + dir.file("ok.html")).status, 0);
+  struct Case {
+    const char* pointer;
+    json value;
+    const char* needle;
+  };
+  const std::vector<Case> cases = {
+      {"/steps/3/pedestrians/0", json::array(), "steps[3].pedestrians[]: expected at least 6 entries"},
+      {"/steps/3/vehicle/x", 1e300, "steps[3].vehicle.x: value 1e+300 outside [-1e7, 1e7]"},
+      {"/dt", 0, "dt: must be > 0"},
+      {"/steps/2/t", -5.0, "steps[2].t: time goes backwards"},
+      {"/steps/1/decision/bounds/0/0", 7, "decision.bounds[].action: value 7 outside [0, 2]"},
+      {"/steps/1/decision/beliefs/0/1/0", 1.5, "decision.beliefs[].p: value outside [0, 1]"},
+      {"/steps/4/vehicle/action", "FLY", "expected ACCELERATE, MAINTAIN or DECELERATE"},
+      {"/steps", json::array(), "steps: expected at least 1 entries"},
+      {"/map/bounds", json::parse("[[], []]"), "map.bounds[0]: expected at least 2 entries"},
+      {"/format", "porca-trace/0", "not a porca trace"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    auto bad = good;
+    bad[json::json_pointer(c.pointer)] = c.value;
+    const std::string file = dir.write("bad" + std::to_string(k) + ".json", bad.dump());
+    const std::string out = dir.file("bad" + std::to_string(k++) + ".html");
+    expect_bad(run_porca("replay " + file + " -o " + out), c.needle);
+    EXPECT_FALSE(fs::exists(out)) << c.pointer;
+  }
+  expect_bad(run_porca("replay " + dir.file("t.json") + " -o " + dir.file("ok.html")), "--force");
+  expect_bad(run_porca("replay " + dir.file("t.json") + " " + dir.file("t.json") + " " + dir.file("t.json") + " -o " +
+                       dir.file("three.html")),
+             "At Most 2");
 }
 
 TEST(HostileInput, ResultsAreNeverClobbered) {
