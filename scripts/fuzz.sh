@@ -13,10 +13,8 @@ target=${1:?usage: scripts/fuzz.sh TARGET|all SECONDS}
 seconds=${2:?usage: scripts/fuzz.sh TARGET|all SECONDS}
 all=(fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace)
 if [ "$target" = all ]; then targets=("${all[@]}"); else targets=("$target"); fi
-if [ ! -x build/fuzz/tests/fuzz/${targets[0]} ]; then
-  cmake --preset fuzz > /dev/null
-  cmake --build --preset fuzz
-fi
+cmake --preset fuzz > /dev/null
+cmake --build --preset fuzz --target "${targets[@]}"
 mkdir -p build/fuzz/findings
 status=0
 for t in "${targets[@]}"; do

@@ -1,79 +1,164 @@
 #!/usr/bin/env python3
-"""Writes docs/TABLE2.md from results/table2/{summary,manifest}.json."""
-import json, subprocess
+"""Writes docs/TABLE2.md from results/table2/: summary.json, manifest.json, trials.jsonl,
+contact_check.json (scripts/verify_contacts.py) and previous_summary.json (the table before the
+measurement was fixed). Every number and every "holds" in the page comes from those files; the
+prose in scripts/table2_notes.md is the part a person wrote, after reading them."""
+import json
+import os
+import subprocess
+import sys
 
-S = json.load(open("results/table2/summary.json"))
-M = json.load(open("results/table2/manifest.json"))
+D = sys.argv[1] if len(sys.argv) > 1 else "results/table2"
+S = json.load(open(f"{D}/summary.json"))
+M = json.load(open(f"{D}/manifest.json"))
+P = json.load(open(f"{D}/previous_summary.json")) if os.path.exists(f"{D}/previous_summary.json") else None
+C = json.load(open(f"{D}/contact_check.json")) if os.path.exists(f"{D}/contact_check.json") else None
+T = [json.loads(line) for line in open(f"{D}/trials.jsonl")]
 rows = {(r["scenario"], r["planner"]): r for r in S["rows"]}
-table = subprocess.run(["python3", "scripts/make_table2.py", "results/table2/summary.json"],
+SCEN = ["stationary_crowd", "oncoming_crowd", "plaza_150"]
+PLANNERS = ["const-speed", "reactive", "dynamic-hybrid-astar", "pomdp-pref-vel", "pomdp-porca"]
+table = subprocess.run(["python3", "scripts/make_table2.py", f"{D}/summary.json"],
                        capture_output=True, text=True, check=True).stdout
 
-def v(sc, p, k):
-    x = rows[(sc, p)][k]["value"]
-    return x
+
+def v(sc, p, k, src=rows):
+    r = src.get((sc, p))
+    return None if r is None else r[k]["value"]
+
 
 def ok(b):
     return "holds" if b else "**does not hold**"
 
-scen = ["stationary_crowd", "oncoming_crowd", "plaza_150"]
-c = []
-pp = [(sc, v(sc, "pomdp-porca", "collision_rate"), v(sc, "pomdp-porca", "success_rate")) for sc in scen]
-c.append(f"- POMDP-PORCA has zero collisions in all three scenarios: {ok(all((x or 0) == 0 for _, x, _ in pp))} "
-         f"({', '.join(f'{sc}: {x if x is not None else 0:.3f}' for sc, x, _ in pp)}).")
-c.append(f"- POMDP-PORCA's success rate is at least 0.96 in each: {ok(all(s >= 0.96 for _, _, s in pp))} "
-         f"({', '.join(f'{sc}: {s:.3f}' for sc, _, s in pp)}).")
-cs = [(sc, v(sc, "const-speed", "collision_rate_all_trials")) for sc in scen]
-c.append(f"- Const-Speed collides: {ok(any(x > 0 for _, x in cs))} "
-         f"({', '.join(f'{sc}: {x:.3f}' for sc, x in cs)} of trials).")
-dh = v("plaza_150", "dynamic-hybrid-astar", "collision_rate_all_trials")
-c.append(f"- Dynamic-Hybrid-A* collides (plaza, the paper's only scenario for it): {ok(dh > 0)} ({dh:.3f} of trials).")
-rs = v("stationary_crowd", "reactive", "success_rate")
-c.append(f"- Reactive does not finish the stationary crowd: {ok(rs == 0)} (success {rs:.3f}).")
-for sc in scen:
-    t = {p: v(sc, p, "travel_time_s") for p in ["reactive", "pomdp-pref-vel", "pomdp-porca"]}
-    a = {p: v(sc, p, "accel_decel") for p in ["reactive", "pomdp-pref-vel", "pomdp-porca"]}
-    faster = all(t[p] is None or t["pomdp-porca"] < t[p] for p in ["reactive", "pomdp-pref-vel"])
-    smoother = all(a[p] is None or a["pomdp-porca"] < a[p] for p in ["reactive", "pomdp-pref-vel"])
-    fmt = lambda d: ", ".join(f"{p} {'-' if x is None else f'{x:.1f}'}" for p, x in d.items())
-    c.append(f"- {sc}: POMDP-PORCA faster than Reactive and POMDP-Pref-Vel: {ok(faster)} ({fmt(t)} s); "
-             f"fewer speed changes: {ok(smoother)} ({fmt(a)}).")
+
+def f(x, d):
+    return "-" if x is None else f"{x:.{d}f}"
+
+
+def claims():
+    c = []
+    pp = [(sc, v(sc, "pomdp-porca", "collision_rate"), v(sc, "pomdp-porca", "success_rate")) for sc in SCEN]
+    c.append(f"- POMDP-PORCA has zero collisions in all three scenarios: {ok(all((x or 0) == 0 for _, x, _ in pp))} "
+             f"({', '.join(f'{sc}: {f(x, 3)}' for sc, x, _ in pp)}).")
+    c.append(f"- POMDP-PORCA's success rate is at least 0.96 in each: {ok(all(s >= 0.96 for _, _, s in pp))} "
+             f"({', '.join(f'{sc}: {s:.3f}' for sc, _, s in pp)}).")
+    cs = [(sc, v(sc, "const-speed", "collision_rate_all_trials")) for sc in SCEN]
+    c.append(f"- Const-Speed collides: {ok(any(x > 0 for _, x in cs))} "
+             f"({', '.join(f'{sc}: {x:.3f}' for sc, x in cs)} of trials).")
+    dh = v("plaza_150", "dynamic-hybrid-astar", "collision_rate_all_trials")
+    c.append(f"- Dynamic-Hybrid-A* collides (plaza, the paper's only scenario for it): {ok(dh > 0)} ({dh:.3f} of trials).")
+    rs = v("stationary_crowd", "reactive", "success_rate")
+    c.append(f"- Reactive does not finish the stationary crowd: {ok(rs == 0)} (success {rs:.3f}).")
+    pv = v("stationary_crowd", "pomdp-pref-vel", "success_rate")
+    c.append(f"- POMDP-Pref-Vel finishes the stationary crowd about as often as the paper's 0.970 (within 0.05): "
+             f"{ok(abs(pv - 0.970) <= 0.05)} ({pv:.3f}).")
+    for sc in SCEN:
+        t = {p: v(sc, p, "travel_time_s") for p in ["reactive", "pomdp-pref-vel", "pomdp-porca"]}
+        a = {p: v(sc, p, "accel_decel") for p in ["reactive", "pomdp-pref-vel", "pomdp-porca"]}
+        faster = all(t[p] is None or t["pomdp-porca"] < t[p] for p in ["reactive", "pomdp-pref-vel"])
+        smoother = all(a[p] is None or a["pomdp-porca"] < a[p] for p in ["reactive", "pomdp-pref-vel"])
+        fmt = lambda d: ", ".join(f"{p} {f(x, 1)}" for p, x in d.items())
+        c.append(f"- {sc}: POMDP-PORCA faster than Reactive and POMDP-Pref-Vel: {ok(faster)} ({fmt(t)} s); "
+                 f"fewer speed changes: {ok(smoother)} ({fmt(a)}).")
+    return "\n".join(c)
+
+
+def before_after():
+    if P is None:
+        return "(no previous_summary.json)"
+    prev = {(r["scenario"], r["planner"]): r for r in P["rows"]}
+    out = ["| scenario | planner | success: before -> now | collision rate: before -> now | travel time s: before -> now | accel+decel: before -> now |",
+           "|---|---|---|---|---|---|"]
+    for sc in SCEN:
+        for p in PLANNERS:
+            if (sc, p) not in rows:
+                continue
+            cell = lambda k, d: f"{f(v(sc, p, k, prev), d)} -> {f(v(sc, p, k), d)}"
+            out.append(f"| {sc} | {p} | {cell('success_rate', 3)} | {cell('collision_rate', 3)} | "
+                       f"{cell('travel_time_s', 2)} | {cell('accel_decel', 1)} |")
+    return "\n".join(out)
+
+
+def contact_check():
+    if C is None:
+        return "Not run for this table (scripts/verify_contacts.py)."
+    keys = ", ".join(f"`{k}`" for k in C if k != "trials")
+    summary = {k: C[k] for k in C if k not in ("trials", "disagreements", "mismatches")}
+    lines = [f"`scripts/verify_contacts.py {D}` re-ran trials with traces and re-played each trace with",
+             "independent geometry (scripts/check_trace_contacts.py): every trial that counted a contact,",
+             "every near miss, and a seeded sample of the rest. Its summary (`contact_check.json`):", "",
+             "```", json.dumps(summary, indent=1), "```"]
+    bad = C.get("disagreements") or C.get("mismatches")
+    lines.append("")
+    lines.append("Disagreements: " + ("none." if not bad else json.dumps(bad)[:2000]))
+    return "\n".join(lines)
+
+
+def freezes():
+    out = []
+    for sc in SCEN:
+        for p in PLANNERS:
+            stuck = [t for t in T if t["scenario"] == sc and t["planner"] == p and not t["reached_goal"]]
+            if not stuck:
+                continue
+            stuck.sort(key=lambda t: t["trial"])
+            ex = stuck[0]
+            out.append(f"| {sc} | {p} | {len(stuck)} | {', '.join(str(t['trial']) for t in stuck[:8])}"
+                       f"{' ...' if len(stuck) > 8 else ''} | `porca run --scenario {sc} --planner {p} "
+                       f"--bench-trial {ex['trial']} --trace t.json && porca replay t.json -o t.html` |")
+    if not out:
+        return "Every trial reached its goal."
+    return "\n".join(["| scenario | planner | trials that did not arrive | trial indices | watch the first |",
+                      "|---|---|---|---|---|"] + out)
+
 
 wall = M.get("wall_time_s_this_invocation", 0)
+trial_wall = sum(t["wall_time_s"] for t in T)
+pomdp_wall = sum(t["wall_time_s"] for t in T if t["planner"].startswith("pomdp"))
 doc = f"""# Table II: driving among pedestrians, beside the paper's
 
 `porca bench` with no flags (3 scenarios x 5 planners x 300 trials, seed 1), committed in
-`results/table2/` (`summary.json`, `summary.csv`, `trials.jsonl`, `manifest.json`, `plots/`).
-Version {M['version']}, {M['compiler']}, {M['threads']} threads on {M['host']} (2 cores):
-**{wall/60:.1f} minutes** wall time. Const-Speed drove at POMDP-PORCA's mean speed:
-{', '.join(f'{k} {x:.3f} m/s' for k, x in M['const_speed_speeds'].items())}.
+`results/table2/` (`summary.json`, `summary.csv`, `trials.jsonl`, `manifest.json`, `plots/`,
+`contact_check.json`, `previous_summary.json`). Version {M['version']}, {M['compiler']},
+{M['threads']} threads on {M['host']} (2 cores): **{wall/60:.1f} minutes** wall time
+({trial_wall/60:.1f} trial-minutes, {100*pomdp_wall/max(trial_wall, 1e-9):.0f} % of them POMDP
+trials). The POMDP planners search K = 30 scenarios for 50 DESPOT trials per decision, not the
+paper's K = 100 in 0.3 s (why: docs/PERFORMANCE.md). Const-Speed drove at POMDP-PORCA's mean
+speed: {', '.join(f'{k} {x:.3f} m/s' for k, x in M['const_speed_speeds'].items())}.
+
+This page is written by `scripts/make_table2_doc.py` from those files.
 
 Collision rate, travel time and ACCELERATE+DECELERATE count over successful trials only, as the
-paper computes them; 95% intervals (Wilson for rates, Student t for means). A collision is a new
-contact in which the moving vehicle drives toward the pedestrian (docs/METRICS.md); every moving
-contact, whichever way, is `contact_rate` in the summary.
+paper computes them; 95% intervals (Wilson for rates, Student t for means). A contact is an
+overlap of the vehicle's footprint and a pedestrian at any moment of a step, measured in
+continuous time (`models::swept_contact`), judged at its first moment with the vehicle moving
+faster than 0.05 m/s; it is a collision when the vehicle then drives toward the pedestrian
+(docs/METRICS.md). Every moving contact, whichever way, is `contact_rate` in the summary.
 
 {table}
 ## The paper's qualitative claims, checked
 
-{chr(10).join(c)}
+{claims()}
 
-## Where ours differs, and why
+## Before and after the measurement was fixed
 
-- **Travel times are shorter than the paper's** for the POMDP planners and Const-Speed in the
-  corridor scenarios: our crowd gives way readily (PORCA's 0.95 responsibility within 1.5 m of the
-  vehicle, and people with the stop intention who have room to step aside), so POMDP-PORCA often
-  drives at v_max = 1 m/s through the stationary crowd (16 m in 16-17 s; the paper: 24.19 s).
-  The paper's simulator and crowd density are not published; ours are described in
-  docs/SCENARIOS.md.
-- **Fewer speed changes**: our DESPOT budget is 50 trials of K = 30 scenarios per decision (the
-  authors: K = 100 for 0.3 s on a GPU), and the search settles on "keep going" once the
-  pedestrians have made way; the paper's POMDP-PORCA changed speed 45-158 times per trial.
-- **Const-Speed collides less** than the paper's (0.177 / 0.063 / 0.033): the simulated crowd is
-  PORCA itself, which avoids a vehicle that holds its speed very well. Its collisions come from
-  pedestrians who are boxed in by others and cannot step aside in time.
-- **POMDP-Pref-Vel fails in the stationary crowd** more often than the paper's (0.97): with
-  Pref-Vel inside, the planner believes standing people will never move, so it waits in front of
-  them, as Reactive does, until someone happens to clear the path.
+The previous table (`previous_summary.json`) counted a collision from Box2D's sensor contacts,
+one step late and gated on the next step's speed; its POMDP moved pedestrians by the speed after
+the action while the world used the speed before it; MAINTAIN was noise-free; and the
+stationary crowd had 40 people. Now: contacts in continuous time over each step (the same test
+the POMDP plans with), one clock, noise on every action, and 20 people, the count chosen by a
+rule fixed before the density sweep was read (docs/SCENARIOS.md).
+
+{before_after()}
+
+## Contacts re-measured from the traces
+
+{contact_check()}
+
+## Trials that did not arrive (time limit 360 s)
+
+{freezes()}
+
+{open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "table2_notes.md")).read().strip()}
 """
 open("docs/TABLE2.md", "w").write(doc)
 print("wrote docs/TABLE2.md")

@@ -44,13 +44,16 @@ class Clearance {
   bool ahead(double t) const {
     Vec2 centre, axis;
     f_.pose(t, centre, axis);
+    // In the footprint's frame: the vector from the nearest point of the rectangle to the centre
+    // points forward exactly when the centre is past the front edge (outside), or in the front
+    // half (inside). Decided on the coordinates, not on that vector: beside the vehicle the
+    // vector is perpendicular to the heading, and its rounded dot product with the heading
+    // (+-1e-17) would decide "ahead" by chance.
     const Vec2 d = point(t) - centre;
-    const Vec2 side = perp(axis);
-    const double a = std::clamp(dot(d, axis), -v_.half_length, v_.half_length);
-    const double b = std::clamp(dot(d, side), -v_.half_width, v_.half_width);
-    Vec2 n = d - (a * axis + b * side);  // from the footprint's nearest point
-    if (abs_sq(n) < 1e-12) n = d;        // centre inside the footprint
-    return dot(n, axis) > 0.0;
+    const double along = dot(d, axis);
+    const double across = dot(d, perp(axis));
+    const bool inside = std::fabs(along) <= v_.half_length && std::fabs(across) <= v_.half_width;
+    return inside ? along > 0.0 : along > v_.half_length;
   }
 
  private:

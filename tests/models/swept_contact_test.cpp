@@ -108,6 +108,44 @@ TEST(SweptContact, AheadMeansBeyondTheFrontEdge) {
   EXPECT_FALSE(tail.ahead);
 }
 
+// A pedestrian who steps into the vehicle's flank is not ahead of it, at any heading. The old
+// test (the sign of a rounded dot product of a vector perpendicular to the heading) called some
+// of these "ahead"; the first was plaza_150, Const-Speed, trial 10 of the committed bench.
+TEST(SweptContact, AFlankContactIsNeverAhead) {
+  {
+    VehicleSweep v;  // plaza_150, const-speed at 0.9408 m/s, seed 11984257415310768080, step 39
+    v.position = Vec2(14.427783707524688, 7.213772952275803);
+    v.heading = 0.5154083069781308;
+    v.duration = 1.0 / 3.0;
+    v.distance = 0.917156232401682 * v.duration;
+    v.turn = v.distance * std::tan(0.0008223198134731873) / 1.0;
+    const SweptContact c = swept_contact(v, Vec2(13.699229, 7.6762643), Vec2(13.758725, 7.677832), 0.3, kInf);
+    ASSERT_TRUE(c.overlapped());
+    EXPECT_FALSE(c.ahead);
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int flank = 0;
+  for (int i = 0; i < 20000; ++i) {
+    VehicleSweep v;
+    v.position = Vec2(20.0 * u(rng), 20.0 * u(rng));
+    v.heading = 3.2 * u(rng);
+    v.distance = 0.33 * (u(rng) + 1.0) / 2.0;
+    v.turn = 0.05 * u(rng);
+    const Vec2 axis(std::cos(v.heading), std::sin(v.heading)), side(-axis.y(), axis.x());
+    // Beside the middle of the flank, stepping in by up to 2 cm.
+    const double along = 0.5 * v.half_length * u(rng) - 0.5 * v.distance;
+    const double sign = u(rng) < 0 ? -1.0 : 1.0;
+    const Vec2 start = v.position + along * axis + sign * (v.half_width + 0.3 + 0.01) * side;
+    const Vec2 end = start - sign * 0.03 * side + v.distance * axis;
+    const SweptContact c = swept_contact(v, start, end, 0.3, kInf);
+    if (!c.overlapped()) continue;
+    ++flank;
+    EXPECT_FALSE(c.ahead) << i;
+  }
+  EXPECT_GT(flank, 10000);
+}
+
 TEST(SweptContact, FarDiscsCostTwoEvaluationsAndReportTheirEnds) {
   VehicleSweep v;
   v.distance = 0.3;

@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <concepts>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -86,7 +87,21 @@ struct DespotStats {
   int action = -1;
 };
 
-template <class Model>
+/// What DESPOT needs of a POMDP (the contract described at the top of this file). A model that
+/// lacks a member fails here, with the member's name, not deep inside the search.
+template <class M>
+concept DespotModel = std::copyable<typename M::State> && std::default_initializable<typename M::Scratch> &&
+                      requires(const M m, typename M::State& s, const typename M::State& cs, std::uint64_t random,
+                               int action, typename M::Scratch& scratch) {
+                        { m.num_actions() } -> std::convertible_to<int>;
+                        { m.discount() } -> std::convertible_to<double>;
+                        { m.step(s, random, action, scratch) } -> std::same_as<StepOutcome>;
+                        { m.upper_bound(cs) } -> std::convertible_to<double>;
+                        { m.leaf_value(cs) } -> std::convertible_to<double>;
+                        { m.default_action(cs) } -> std::convertible_to<int>;
+                      };
+
+template <DespotModel Model>
 class Despot {
  public:
   using State = typename Model::State;
