@@ -38,9 +38,9 @@ namespace porca::bench {
 
 namespace fs = std::filesystem;
 
-std::string source_version() {
-  const std::string cmd = std::string("git -C '") + PORCA_SOURCE_DIR +
-                          "' describe --always --dirty --tags 2>/dev/null";
+namespace {
+
+std::string command_output(const std::string& cmd) {
   std::string out;
   if (FILE* p = popen(cmd.c_str(), "r")) {
     char buf[256];
@@ -48,7 +48,20 @@ std::string source_version() {
     pclose(p);
   }
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
+  return out;
+}
+
+}  // namespace
+
+std::string source_version() {
+  // "-dirty" means changed source, not changed results: results/ and runs/ are what a bench
+  // writes, so a run into results/table2 does not call its own code dirty.
+  const std::string git = std::string("git -C '") + PORCA_SOURCE_DIR + "' ";
+  const std::string commit = command_output(git + "describe --always --tags 2>/dev/null");
+  if (commit.empty()) return "unknown";
+  const std::string changed =
+      command_output(git + "status --porcelain --untracked-files=no -- . ':!results' ':!runs' 2>/dev/null");
+  return changed.empty() ? commit : commit + "-dirty";
 }
 
 namespace {

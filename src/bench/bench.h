@@ -49,7 +49,8 @@ nlohmann::json run_bench(const BenchConfig& config);
 /// any mismatch, before `out` is created.
 nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool progress);
 
-/// git describe of the source tree, or "unknown".
+/// git describe of the source tree ("-dirty": uncommitted changes outside results/ and runs/), or
+/// "unknown".
 std::string source_version();
 
 }  // namespace porca::bench
