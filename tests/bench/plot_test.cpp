@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -58,10 +57,14 @@ TEST(Plot, OneChartPerMetricWithABarPerRow) {
   }
   // The success bars: heights in proportion to the values.
   const auto svg = read(out.dir / "success_rate.svg");
-  const std::regex bar(R"re(<rect x="[-0-9.e+]+" y="[-0-9.e+]+" width="[-0-9.e+]+" height="([-0-9.e+]+)" fill="#)re");
+  // (No std::regex: GCC 12 under ASan warns inside <regex> with -Wmaybe-uninitialized.)
   std::vector<double> heights;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator(); ++it) {
-    heights.push_back(std::stod((*it)[1].str()));
+  for (std::size_t at = svg.find("<rect x="); at != std::string::npos; at = svg.find("<rect x=", at + 1)) {
+    const std::size_t end = svg.find("/>", at);
+    const std::string rect = svg.substr(at, end - at);
+    const std::size_t h = rect.find(" height=\"");
+    if (h == std::string::npos || rect.find(" fill=\"#") == std::string::npos) continue;
+    heights.push_back(std::stod(rect.substr(h + 9)));
   }
   ASSERT_GE(heights.size(), 3u);
   EXPECT_NEAR(heights[1] / heights[0], 2.0, 0.01);
