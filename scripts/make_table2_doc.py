@@ -84,8 +84,9 @@ def contact_check():
     keys = ", ".join(f"`{k}`" for k in C if k != "trials")
     summary = {k: C[k] for k in C if k not in ("trials", "disagreements", "mismatches")}
     lines = [f"`scripts/verify_contacts.py {D}` re-ran trials with traces and re-played each trace with",
-             "independent geometry (scripts/check_trace_contacts.py): every trial that counted a contact,",
-             "every near miss, and a seeded sample of the rest. Its summary (`contact_check.json`):", "",
+             "independent geometry (scripts/check_trace_contacts.py): the trials that counted a contact or",
+             "came within 5 cm of a pedestrian (at most 25 per scenario and planner in this run:",
+             "`--max-per-row 25`), and a seeded sample of 3 more per row. Its summary (`contact_check.json`):", "",
              "```", json.dumps(summary, indent=1), "```"]
     bad = C.get("disagreements") or C.get("mismatches")
     lines.append("")
