@@ -80,7 +80,7 @@ void validate(const std::vector<std::string>& files) {
       ++bad;
     }
   }
-  if (bad) throw ExitCode(2);
+  if (bad) throw ExitCode{2};
 }
 
 void list() {

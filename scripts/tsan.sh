@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ThreadSanitizer run (the tsan preset: clang, libomp with the Archer tool so that OpenMP's own
 # synchronisation is understood): a small bench with 2 threads across trials and 2 threads
-# inside each POMDP-PORCA search, under TSan (any report fails: halt_on_error), then the same
+# inside each POMDP-PORCA search, under TSan (any report fails: halt_on_error; reports from the uninstrumented OpenMP runtime itself are ignored, as
+# Archer asks), then the same
 # bench with 1 thread everywhere, and the two compared trial by trial (timing fields aside): the
 # results are claimed identical at any thread count.
 #   scripts/tsan.sh
@@ -12,7 +13,7 @@ cmake --build --preset tsan --target porca
 porca=build/tsan/apps/porca
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1"
 export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so ARCHER_OPTIONS=verbose=0
 args=(--quiet --scenarios oncoming_crowd,plaza_150 --planners const-speed,reactive,pomdp-porca --trials 3 --seed 5
       --param pomdp-porca.scenarios=10 --param pomdp-porca.trials=20)
