@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite: dependencies, the Release build (warnings are errors) and its tests
-# (including the headless-browser replay test and the MPI test), the decision-speed check
+# (including the headless-browser replay test, Release only, and the MPI test), the decision-speed check
 # (scripts/perf_check.sh), the same tests under AddressSanitizer + UndefinedBehaviorSanitizer,
 # the benchmark regression check (scripts/regression.sh), then every libFuzzer target for a
 # bounded time after replaying its regression cases (scripts/fuzz.sh). This is what CI runs

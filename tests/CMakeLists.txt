@@ -56,7 +56,9 @@ add_test(NAME Distributed.MpiAndShardsEqualOneProcess
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/distributed_test.sh $<TARGET_FILE:porca>)
 
 # porca replay in headless chromium: the vehicle and a pedestrian drawn where the trace says
-# (pixel colours), the collision lists equal to the traces'. Skips when chromium is missing.
+# (pixel colours), the collision lists equal to the traces'. Skips when chromium is missing. Not in
+# the asan test preset (CMakePresets.json): the page code is ASan-tested by replay_test.cpp, and
+# the browser costs CI time.
 add_test(NAME Replay.BrowserDrawsTheTrace
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/replay_browser_test.py $<TARGET_FILE:porca>)
 set_tests_properties(Replay.BrowserDrawsTheTrace PROPERTIES TIMEOUT 600)
