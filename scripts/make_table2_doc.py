@@ -52,10 +52,11 @@ def claims():
     c.append(f"- POMDP-Pref-Vel finishes the stationary crowd about as often as the paper's 0.970 (within 0.05): "
              f"{ok(abs(pv - 0.970) <= 0.05)} ({pv:.3f}).")
     for sc in SCEN:
-        t = {p: v(sc, p, "travel_time_s") for p in ["reactive", "pomdp-pref-vel", "pomdp-porca"]}
-        a = {p: v(sc, p, "accel_decel") for p in ["reactive", "pomdp-pref-vel", "pomdp-porca"]}
-        faster = all(t[p] is None or t["pomdp-porca"] < t[p] for p in ["reactive", "pomdp-pref-vel"])
-        smoother = all(a[p] is None or a["pomdp-porca"] < a[p] for p in ["reactive", "pomdp-pref-vel"])
+        rivals = ["reactive", "pomdp-pref-vel"]
+        t = {p: v(sc, p, "travel_time_s") for p in rivals + ["pomdp-porca"]}
+        a = {p: v(sc, p, "accel_decel") for p in rivals + ["pomdp-porca"]}
+        faster = all(t[p] is None or t["pomdp-porca"] < t[p] for p in rivals)
+        smoother = all(a[p] is None or a["pomdp-porca"] < a[p] for p in rivals)
         fmt = lambda d: ", ".join(f"{p} {f(x, 1)}" for p, x in d.items())
         c.append(f"- {sc}: POMDP-PORCA faster than Reactive and POMDP-Pref-Vel: {ok(faster)} ({fmt(t)} s); "
                  f"fewer speed changes: {ok(smoother)} ({fmt(a)}).")
@@ -81,7 +82,6 @@ def before_after():
 def contact_check():
     if C is None:
         return "Not run for this table (scripts/verify_contacts.py)."
-    keys = ", ".join(f"`{k}`" for k in C if k != "trials")
     summary = {k: C[k] for k in C if k not in ("trials", "disagreements", "mismatches")}
     lines = [f"`scripts/verify_contacts.py {D}` re-ran trials with traces and re-played each trace with",
              "independent geometry (scripts/check_trace_contacts.py): the trials that counted a contact or",

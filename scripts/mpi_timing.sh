@@ -25,16 +25,9 @@ for r in $(seq "$repeats"); do
     times[$mode]="${times[$mode]:-} $t"
   done
 done
-python3 - "$dir" "${times[1]}" "${times[2]}" "${times[3]}" <<'PY'
-import glob, json, statistics, sys
-TIMING = {"planning_ms", "wall_time_s", "realtime_factor", "timeouts"}
-def trials(d):
-    return {(j["scenario"], j["planner"], j["trial"]): {k: v for k, v in j.items() if k not in TIMING}
-            for j in map(json.loads, open(d + "/trials.jsonl"))}
-runs = sorted(glob.glob(sys.argv[1] + "/*-*"))
-ref = trials(runs[0])
-assert all(trials(d) == ref for d in runs), "results differ between runs"
-for name, ts in zip(["1 process", "2 ranks (1 worker)", "3 ranks (2 workers)"], sys.argv[2:]):
+python3 "$(dirname "$0")/same_trials.py" "$dir"/*-*
+python3 - "${times[1]}" "${times[2]}" "${times[3]}" <<'PY'
+import statistics, sys
+for name, ts in zip(["1 process", "2 ranks (1 worker)", "3 ranks (2 workers)"], sys.argv[1:]):
     print(f"mpi_timing: {name}: median {statistics.median(map(float, ts.split())):.2f} s")
-print(f"mpi_timing: {len(ref)} trials, identical in every run")
 PY

@@ -19,13 +19,5 @@ args=(--quiet --scenarios oncoming_crowd,plaza_150 --planners const-speed,reacti
       --param pomdp-porca.scenarios=10 --param pomdp-porca.trials=20)
 "$porca" bench "${args[@]}" --threads 2 --param pomdp-porca.threads=2 --out "$dir/two" > /dev/null
 "$porca" bench "${args[@]}" --threads 1 --param pomdp-porca.threads=1 --out "$dir/one" > /dev/null
-python3 - "$dir/one" "$dir/two" <<'PY'
-import json, sys
-TIMING = {"planning_ms", "wall_time_s", "realtime_factor", "timeouts"}
-def trials(d):
-    return {(j["scenario"], j["planner"], j["trial"]): {k: v for k, v in j.items() if k not in TIMING}
-            for j in map(json.loads, open(d + "/trials.jsonl"))}
-one, two = trials(sys.argv[1]), trials(sys.argv[2])
-assert one == two, "results differ between 1 and 2 threads"
-print(f"tsan: no data race reported; {len(one)} trials identical at 1 and 2 threads (across trials and inside the search)")
-PY
+python3 scripts/same_trials.py "$dir/one" "$dir/two"
+echo "tsan: no data race reported (2 threads across trials and inside the search)"

@@ -24,20 +24,4 @@ if command -v mpirun > /dev/null; then
 else
   echo "distributed_test: mpirun not installed: the MPI run is skipped (apt-get install openmpi-bin libopenmpi-dev)"
 fi
-python3 - "$dir/one" "${runs[@]}" <<'PY'
-import json, sys
-TIMING = {"planning_ms", "wall_time_s", "realtime_factor", "timeouts"}
-def trials(d):
-    out = {}
-    for line in open(d + "/trials.jsonl"):
-        j = json.loads(line)
-        out[(j["scenario"], j["planner"], j["trial"])] = {k: v for k, v in j.items() if k not in TIMING}
-    return out
-def summary(d):
-    return [{k: v for k, v in r.items() if k not in ("planning_ms", "realtime_factor")} for r in json.load(open(d + "/summary.json"))["rows"]]
-ref = sys.argv[1]
-for d in sys.argv[2:]:
-    assert trials(d) == trials(ref), f"{d}: trials differ from one process"
-    assert summary(d) == summary(ref), f"{d}: summary differs from one process"
-    print(f"distributed_test: {d.rsplit('/', 1)[1]}: same trials and summary as one process")
-PY
+python3 "$(dirname "$0")/../../scripts/same_trials.py" --summary "$dir/one" "${runs[@]}"

@@ -112,7 +112,7 @@ def page_events(dom, index):
     return out
 
 
-def isolated_pedestrian(step, radii, vehicle_xy):
+def isolated_pedestrian(step, vehicle_xy):
     """A pedestrian far from every other body and from the vehicle (so nothing covers its centre)."""
     peds = step["pedestrians"]
     for p in peds:
@@ -155,7 +155,6 @@ def main():
         checks = 0
         trace, box = traces[0], layout[0]
         steps = trace["steps"]
-        radii = dict((i, r) for i, r in trace["pedestrian_radii"])
         shots = 0
         for k in [3 + (len(steps) - 7) * i // 9 for i in range(10)]:
             step = steps[k]
@@ -183,7 +182,7 @@ def main():
                     empty = pixel(o["x"], o["y"])
                     assert not near(empty, VEHICLE), f"t={t}: vehicle colour at ({o['x']}, {o['y']})"
                     break
-            p = isolated_pedestrian(step, radii, (v["x"], v["y"]))
+            p = isolated_pedestrian(step, (v["x"], v["y"]))
             if p is not None:
                 colour = rgb(STOP if isinstance(p[5], str) else INTENTION[p[5] % len(INTENTION)])
                 got = pixel(p[1], p[2])
