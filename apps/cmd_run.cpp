@@ -100,7 +100,7 @@ void list() {
   for (const auto& p : planners::planner_infos()) {
     std::cout << "planner   " << p.name << "  " << p.summary << "\n";
     for (const auto& param : p.params) {
-      std::cout << "            --param " << p.name << "." << param.name << "  " << param.description << "\n";
+      std::cout << "            --param " << p.name << "." << param.name << "  " << sim::describe_field(param) << "\n";
     }
   }
   for (const auto m : models::motion_model_names()) {

@@ -21,5 +21,6 @@ void add_predict_commands(CLI::App& app);  // predict
 void add_belief_commands(CLI::App& app);   // belief-eval
 void add_planner_bench_commands(CLI::App& app);  // planner-bench
 void add_import_commands(CLI::App& app);  // import
+void add_docs_commands(CLI::App& app);    // schema, docs
 
 }  // namespace porca::cli

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   porca::cli::add_belief_commands(app);
   porca::cli::add_planner_bench_commands(app);
   porca::cli::add_import_commands(app);
+  porca::cli::add_docs_commands(app);
   harden(app);
 
   try {

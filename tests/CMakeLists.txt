@@ -16,7 +16,8 @@ target_compile_definitions(models_tests PRIVATE
   PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp sim/path_test.cpp sim/files_test.cpp)
+add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp sim/path_test.cpp sim/files_test.cpp
+  sim/field_table_test.cpp)
 # The world's tests use the world alone: no planner library (scripted planners in sim_test_util.h).
 target_link_libraries(sim_tests PRIVATE porca_sim GTest::gtest_main OpenMP::OpenMP_CXX porca_flags)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
@@ -26,13 +27,13 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_
 
 add_executable(planners_tests planners/hybrid_astar_test.cpp planners/baselines_test.cpp
   planners/driving_pomdp_test.cpp
-  planners/despot_test.cpp)
+  planners/despot_test.cpp planners/planner_fields_test.cpp)
 target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
 target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 gtest_discover_tests(planners_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(bench_tests bench/stats_test.cpp bench/predict_test.cpp bench/regression_test.cpp bench/plot_test.cpp
-  bench/sweep_test.cpp bench/replay_test.cpp bench/import_test.cpp)
+  bench/sweep_test.cpp bench/replay_test.cpp bench/import_test.cpp bench/field_docs_test.cpp)
 target_link_libraries(bench_tests PRIVATE porca_bench GTest::gtest_main porca_flags)
 # GCC 12's -Wrestrict false positive on inlined std::string appends (GCC bug 105329).
 target_compile_options(bench_tests PRIVATE -Wno-restrict)

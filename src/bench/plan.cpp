@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "planners/planner_fields.h"
 #include "planners/registry.h"
 #include "sim/input_error.h"
 #include "sim/rng.h"
@@ -140,7 +141,10 @@ std::pair<std::string, sim::TrialResult> BenchPlan::run_job(const Job& job, cons
   const sim::TrialResult r = planners::run_named_trial(*contexts_[job.scenario], job.planner, p, seed);
   nlohmann::json j = r.to_json();
   j["trial"] = job.trial;
-  if (job.planner == "const-speed") j["const_speed"] = p.number("const-speed", "speed", sc.vehicle.default_speed, 0, 1e9);
+  if (job.planner == "const-speed") {
+    j["const_speed"] =
+        planners::read_params(planners::const_speed_fields(), job.planner, p, planners::resolver(sc)).speed;
+  }
   return {j.dump(), r};
 }
 

@@ -4,6 +4,7 @@ add_library(porca_planners STATIC
   path/dubins.cpp
   path/hybrid_astar.cpp
   dynamic_hybrid_astar.cpp
+  planner_fields.cpp
   planner_params.cpp
   pomdp/belief.cpp
   pomdp/driving_pomdp.cpp

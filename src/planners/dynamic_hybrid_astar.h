@@ -18,12 +18,13 @@
 
 namespace porca::planners {
 
+/// Defaults; the ranges `--param` enforces are the entries in planner_fields.cpp.
 struct DynamicHybridAStarParams {
-  double horizon = 2.0;              ///< s, (0, 20]: how far ahead each plan looks.
-  int steering_samples = 5;          ///< Odd, [1, 9].
-  double safety_margin = 0.1;        ///< m, [0, 2]: clearance kept from predicted pedestrians.
+  double horizon = 2.0;              ///< s: how far ahead each plan looks.
+  int steering_samples = 5;          ///< Odd.
+  double safety_margin = 0.1;        ///< m: clearance kept from predicted pedestrians.
   double static_margin = 0.1;        ///< m: clearance kept from the static map.
-  int checks = 3;                    ///< Collision checks per period, [1, 10].
+  int checks = 3;                    ///< Collision checks per period.
   double speed_change_penalty = 0.1; ///< s per ACCELERATE/DECELERATE.
   double steer_penalty = 0.2;        ///< s per s at full lock.
   double lateral_penalty = 0.5;      ///< s per s per m off the path.

@@ -1,6 +1,7 @@
 // Planner parameters as the CLI gives them: `--param PLANNER.NAME=VALUE` (e.g.
-// `--param reactive.d_near=2.5`). Each planner reads its own with a default and a range; a name
-// no planner reads is an error (a typo must not silently run the defaults).
+// `--param reactive.d_near=2.5`). Each planner reads its own through its table
+// (planner_fields.h: default, range, meaning); a name no planner reads is an error (a typo must not
+// silently run the defaults).
 #pragma once
 
 #include <map>
@@ -15,14 +16,6 @@ class PlannerParams {
   void add(const std::string& item);
   void set(const std::string& key, const std::string& value) { values_[key] = value; }
   bool has(const std::string& key) const { return values_.count(key) > 0; }
-
-  /// The value of "planner.name" as a number in [lo, hi], or `fallback`. Throws InputError.
-  double number(const std::string& planner, const std::string& name, double fallback, double lo,
-                double hi) const;
-  long long integer(const std::string& planner, const std::string& name, long long fallback,
-                    long long lo, long long hi) const;
-  std::string choice(const std::string& planner, const std::string& name,
-                     const std::string& fallback, const std::vector<std::string>& choices) const;
 
   const std::map<std::string, std::string>& values() const { return values_; }
 

@@ -10,8 +10,9 @@
 
 namespace porca::planners {
 
+/// Defaults; the ranges `--param` enforces are the entries in planner_fields.cpp.
 struct ReactiveParams {
-  double d_near = 2.0;    ///< m, (0, d_far]: closer than this, brake. The paper gives none.
+  double d_near = 2.0;    ///< m: closer than this, brake. The paper gives none.
   double d_far = 4.0;     ///< m: farther than this, speed up.
   /// m, >= 0: the corridor is the path swept by the footprint, widened by this on each side.
   double corridor_margin = 0.5;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planners/planner_params.h"
+#include "sim/field_table.h"
 #include "sim/planner_interface.h"
 #include "sim/scenario.h"
 
@@ -15,15 +16,10 @@ class ScenarioContext;
 
 namespace porca::planners {
 
-struct ParamInfo {
-  std::string name;
-  std::string description;  ///< Unit, range, default.
-};
-
 struct PlannerInfo {
   std::string name;
   std::string summary;
-  std::vector<ParamInfo> params;
+  std::vector<sim::FieldSpec> params;  ///< From the planner's table (planner_fields.h).
 };
 
 /// Every planner, in the paper's table order.

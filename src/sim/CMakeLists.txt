@@ -2,9 +2,11 @@
 add_library(porca_sim STATIC
   crowd_file.cpp
   crowd_sim.cpp
+  field_table.cpp
   json_reader.cpp
   path.cpp
   scenario.cpp
+  scenario_fields.cpp
   scenario_settings.cpp
   text_format.cpp
   trial.cpp

@@ -1,6 +1,8 @@
 // A scenario: the immutable model of a trial (docs/DESIGN.md, "the one idea"), read once from a
 // JSON file and validated. Everything that changes during a trial lives in TrialState (world.h).
-// The file format, field by field with units, ranges and defaults, is docs/SCENARIOS.md.
+// Units, ranges, defaults and meanings of the file's fields are their entries in
+// scenario_fields.cpp (docs/SCENARIOS.md's tables are made from them); the initialisers below are
+// the defaults those entries use.
 #pragma once
 
 #include <cmath>
@@ -40,23 +42,23 @@ inline constexpr long long kMaxTrialSteps = 1000000;
 inline constexpr int kStopIntention = -1;
 
 struct VehicleSpec {
-  double length = 1.54;         ///< m, (0, 20]: the paper's scooter.
-  double width = 0.87;          ///< m, (0, 10].
-  double wheelbase = 1.0;       ///< m, (0, length]: bicycle model.
-  double max_steer = 0.6;       ///< rad, (0, 1.2]: steering limit of the bicycle model.
+  double length = 1.54;         ///< m: the paper's scooter.
+  double width = 0.87;          ///< m.
+  double wheelbase = 1.0;       ///< m: bicycle model.
+  double max_steer = 0.6;       ///< rad: steering limit of the bicycle model.
   Pose start;                   ///< Required.
-  double start_speed = 0.0;     ///< m/s, [0, max_speed].
+  double start_speed = 0.0;     ///< m/s.
   Vec2 goal = Vec2::Zero();     ///< m. Required.
-  double goal_tolerance = 0.5;  ///< m, (0, 10]: reached when the centre is this close to goal.
-  double max_speed = 1.0;       ///< m/s, (0, 10]: the paper's vehicle (§VI-C).
-  /// m/s^2, (0, 10]: speed change of one ACCELERATE/DECELERATE over one planner period.
+  double goal_tolerance = 0.5;  ///< m: reached when the centre is this close to goal.
+  double max_speed = 1.0;       ///< m/s: the paper's vehicle (§VI-C).
+  /// m/s^2: speed change of one ACCELERATE/DECELERATE over one planner period.
   double acceleration = 1.0;
-  /// m/s, [0, 1]: standard deviation of the Gaussian error on each speed change.
+  /// m/s: standard deviation of the Gaussian error on each speed change.
   double control_noise = 0.02;
-  /// m, (0, 20]: pure-pursuit look-ahead at speed 0; grows by lookahead_gain * speed.
+  /// m: pure-pursuit look-ahead at speed 0; grows by lookahead_gain * speed.
   double lookahead = 1.5;
-  double lookahead_gain = 1.0;  ///< s, [0, 10].
-  /// m/s, (0, max_speed]: the speed of const-speed when none is given.
+  double lookahead_gain = 1.0;  ///< s.
+  /// m/s: the speed of const-speed when none is given.
   double default_speed = 0.6;
 };
 
@@ -87,9 +89,9 @@ struct PedestrianSpec {
   Vec2 position = Vec2::Zero();
   Vec2 velocity = Vec2::Zero();
   int intention = kStopIntention;  ///< A goal index, or kStopIntention.
-  double pref_speed = 1.2;         ///< m/s, [0, max_speed]: the paper's walking speed.
-  double radius = 0.3;             ///< m, (0, 2].
-  double max_speed = 1.5;          ///< m/s, (0, 5].
+  double pref_speed = 1.2;         ///< m/s: the paper's walking speed.
+  double radius = 0.3;             ///< m.
+  double max_speed = 1.5;          ///< m/s.
   /// s, >= 0: enters the scene at this time (recorded people come and go). 0: from the start.
   double appear_s = 0.0;
   /// m: walks to this point instead of the intention's goal (an imported reactive person's
@@ -106,8 +108,8 @@ enum class AtGoal { kStop, kNewGoal, kExit };
 
 struct GeneratorSpec {
   Box region;                     ///< Where pedestrians start (m).
-  int count = 0;                  ///< [1, 5000].
-  double stop_fraction = 0.0;     ///< [0, 1]: share with the stop intention.
+  int count = 0;                  ///< Pedestrians drawn per trial.
+  double stop_fraction = 0.0;     ///< share with the stop intention.
   std::vector<int> goals;         ///< Goal indices the others choose among (uniformly).
   double pref_speed_min = 1.2;    ///< m/s: preferred speed drawn uniformly in [min, max].
   double pref_speed_max = 1.2;
@@ -124,7 +126,7 @@ struct CrowdSpec {
   std::vector<GeneratorSpec> generators;
   AtGoal at_goal = AtGoal::kStop;
   double goal_radius = 0.5;       ///< m: a pedestrian this close to its goal has reached it.
-  /// m/s, [0, 1]: standard deviation of the Gaussian added to each preferred velocity component
+  /// m/s: standard deviation of the Gaussian added to each preferred velocity component
   /// every physics step (people do not walk in straight lines).
   double noise = 0.05;
   /// m, >= 0: generated pedestrians keep this gap from the vehicle's start footprint.
@@ -153,8 +155,8 @@ struct VehicleSample {
 /// sample to its last), pedestrians avoid it, planners see it and cannot influence it.
 struct RecordedVehicle {
   long long id = 0;
-  double length = 4.5;  ///< m, (0, 20].
-  double width = 1.8;   ///< m, (0, 10].
+  double length = 4.5;  ///< m.
+  double width = 1.8;   ///< m.
   std::vector<VehicleSample> track;  ///< >= 2 samples.
 };
 

@@ -20,6 +20,7 @@
 #include "sim/recorded_track.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
+#include "json_schema_check.h"
 
 namespace porca::testing {
 namespace {
@@ -121,6 +122,15 @@ TEST(Import, ReplayedPeopleAreWhereTheRecordingSaysAtEveryStep) {
   ASSERT_TRUE(r.human_travel_time_s);
   // The human drove 15 m at 1.5 m/s and arrived within the 1 m tolerance of the end at 9.33 s.
   EXPECT_NEAR(*r.human_travel_time_s, 9.0 + 1.0 / 3.0, 0.05);
+}
+
+TEST(Import, ImportedScenariosMatchTheScenarioSchema) {
+  auto c = standard_clip("schema");
+  for (const std::string crowd : {"replay", "reactive"}) {
+    SCOPED_TRACE(crowd);
+    const auto errors = schema_errors(bench::import_scenario(config(c, crowd)));
+    EXPECT_TRUE(errors.empty()) << errors.front();
+  }
 }
 
 TEST(Import, AClipRunsWithEveryPlannerAndRendersTheHumanDrive) {

@@ -56,6 +56,8 @@ struct StepOutcome {
   bool terminal = false;
 };
 
+/// A search's budget and shape. These defaults are generic (RockSample uses them); the driving
+/// planners' own are their parameter table's (planners/planner_fields.cpp).
 struct DespotParams {
   int scenarios = 500;             ///< K, >= 1: particles (scenarios) per search.
   int max_depth = 90;              ///< D, >= 1: tree depth limit.
