@@ -30,11 +30,11 @@ void run_path(const PathOptions& o) {
   planners::PathPlan plan;
   std::vector<double> ms;
   for (int i = 0; i < o.repeats; ++i) {
-    plan = planner.plan(scenario.vehicle.start);
+    plan = planner.plan(scenario->vehicle.start);
     ms.push_back(plan.ms);
   }
   if (!plan.found) {
-    throw InputError(scenario.file + ": /vehicle/goal: no path from /vehicle/start to the goal (" +
+    throw InputError(scenario->file + ": /vehicle/goal: no path from /vehicle/start to the goal (" +
                      std::to_string(plan.nodes) +
                      " nodes expanded): it is enclosed or too narrow for the footprint");
   }
@@ -45,7 +45,7 @@ void run_path(const PathOptions& o) {
                          {"repeats", o.repeats}};
   if (!o.out.empty()) {
     nlohmann::json file;
-    file["scenario"] = scenario.name;
+    file["scenario"] = scenario->name;
     file["length_m"] = plan.length_m;
     file["points"] = nlohmann::json::array();
     file["headings"] = nlohmann::json::array();

@@ -58,7 +58,7 @@ void run_one(const RunOptions& o) {
     params.set("const-speed.speed", format_double(o.speed));
   }
   const std::uint64_t seed =
-      o.bench_trial >= 0 ? trial_seed(o.base_seed, scenario.name, static_cast<std::uint64_t>(o.bench_trial)) : o.seed;
+      o.bench_trial >= 0 ? trial_seed(o.base_seed, scenario->name, static_cast<std::uint64_t>(o.bench_trial)) : o.seed;
   if (!o.trace.empty()) prepare_output_file(o.trace, o.force, "--trace");
   std::string trace;
   const auto result =
@@ -76,9 +76,9 @@ void validate(const std::vector<std::string>& files) {
       // generators cannot place (seed 0's draw).
       const planners::ScenarioContext context(s);
       Rng rng(derive_seed(0, "crowd"));
-      const auto crowd = sim::generate_crowd(s, rng);
-      std::cout << "ok " << f << " (" << crowd.size() << " pedestrians, " << s.goals.size()
-                << " goals, " << s.obstacles.size() << " obstacles)\n";
+      const auto crowd = sim::generate_crowd(*s, rng);
+      std::cout << "ok " << f << " (" << crowd.size() << " pedestrians, " << s->goals.size()
+                << " goals, " << s->obstacles.size() << " obstacles)\n";
     } catch (const InputError& e) {
       std::cerr << "porca: error: " << e.what() << "\n";
       ++bad;
@@ -91,7 +91,7 @@ void list() {
   for (const auto& f : sim::shipped_scenarios()) {
     std::string desc;
     try {
-      desc = sim::load_scenario(f).description;
+      desc = sim::load_scenario(f)->description;
     } catch (const InputError& e) {
       desc = std::string("(invalid: ") + e.what() + ")";
     }

@@ -106,9 +106,10 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   if (c.threads < 0 || c.threads > 1024) {
     throw InputError("--threads " + std::to_string(c.threads) + ": expected an integer in [0, 1024]");
   }
-  const sim::Scenario scenario = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
+  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
+  const sim::Scenario& scenario = *compiled;
   const auto model = models::make_motion_model(c.model, scenario.crowd.params);
-  const planners::ScenarioContext context(scenario);
+  const planners::ScenarioContext context(compiled);
 
   std::vector<std::vector<Samples>> per_trial(static_cast<std::size_t>(c.trials));
   const int threads = c.threads > 0 ? c.threads : omp_get_max_threads();
@@ -118,7 +119,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
     sim::TrialOptions options;
     options.on_step = [&observer](const sim::World& w) { observer.see_truth(w); };
     const std::uint64_t seed = trial_seed(c.seed, scenario.name, static_cast<std::uint64_t>(t));
-    sim::run_trial(scenario, observer, context.initial_path(), seed, options);
+    sim::run_trial(compiled, observer, context.initial_path(), seed, options);
     per_trial[static_cast<std::size_t>(t)] = observer.samples();
   }
 

@@ -74,7 +74,7 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
   for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
   std::set<std::string> names;
   for (const auto& f : files_) {
-    scenarios_.push_back(std::make_unique<sim::Scenario>(sim::load_scenario(f, settings)));
+    scenarios_.push_back(sim::load_scenario(f, settings));
     if (!names.insert(scenarios_.back()->name).second) {
       throw InputError("--scenarios: scenario '" + scenarios_.back()->name + "' given twice");
     }
@@ -108,7 +108,7 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
   hash_ = hex(hash_name(config_.dump()));
 
   // The path planner and initial paths, once per scenario (may throw: no path).
-  for (const auto& s : scenarios_) contexts_.push_back(std::make_unique<planners::ScenarioContext>(*s));
+  for (const auto& s : scenarios_) contexts_.push_back(std::make_unique<planners::ScenarioContext>(s));
   // Every planner must be constructible with these parameters (ranges), before any trial.
   for (std::size_t s = 0; s < scenarios_.size(); ++s) {
     for (const auto& p : planners_) (void)planners::make_planner(p, *contexts_[s], params_);

@@ -39,7 +39,7 @@ class BenchPlan {
   /// A short hash of config(): the plan's identity in manifests.
   const std::string& request_hash() const { return hash_; }
 
-  const std::vector<std::unique_ptr<sim::Scenario>>& scenarios() const { return scenarios_; }
+  const std::vector<sim::ScenarioPtr>& scenarios() const { return scenarios_; }
   const std::vector<std::string>& planners() const { return planners_; }
   long long trials() const { return trials_; }
   /// Const-Speed drives at POMDP-PORCA's mean speed (both in the run, no speed given).
@@ -77,7 +77,7 @@ class BenchPlan {
   nlohmann::json config_;
   std::string hash_;
   std::vector<std::string> files_;
-  std::vector<std::unique_ptr<sim::Scenario>> scenarios_;
+  std::vector<sim::ScenarioPtr> scenarios_;
   std::vector<std::unique_ptr<planners::ScenarioContext>> contexts_;
   std::vector<std::string> planners_;
   planners::PlannerParams params_;

@@ -121,11 +121,12 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   if (c.repeats < 1 || c.repeats > 1000) {
     throw InputError("--repeats " + std::to_string(c.repeats) + ": expected an integer in [1, 1000]");
   }
-  const sim::Scenario scenario = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
+  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
+  const sim::Scenario& scenario = *compiled;
   planners::PlannerParams params;
   for (const auto& item : c.params) params.add(item);
   planners::validate_params(params);
-  const planners::ScenarioContext context(scenario);
+  const planners::ScenarioContext context(compiled);
   (void)planners::make_planner(c.planner, context, params);  // bad names fail before recording
   if (c.driver != "const-speed") (void)planners::make_planner(c.driver, context, params);
 
@@ -137,7 +138,7 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
     Recorder recorder(c.driver == "const-speed"
                           ? std::make_unique<planners::ConstSpeed>(scenario.vehicle.default_speed)
                           : planners::make_planner(c.driver, context, params));
-    sim::run_trial(scenario, recorder, context.initial_path(), seed);
+    sim::run_trial(compiled, recorder, context.initial_path(), seed);
     auto& obs = recorder.observations_;
     if (c.decisions > 0 && obs.size() > static_cast<std::size_t>(c.decisions)) {
       obs.resize(static_cast<std::size_t>(c.decisions));

@@ -111,7 +111,7 @@ nlohmann::json run_sweep(const SweepConfig& c) {
   for (const auto& combo : combos) {
     std::vector<sim::ScenarioSetting> settings;
     for (const auto& item : combo.set) settings.push_back(sim::parse_setting(item, "--set"));
-    const sim::Scenario s = sim::load_scenario(file, settings);
+    const sim::ScenarioPtr s = sim::load_scenario(file, settings);
     planners::PlannerParams params;
     for (const auto& item : combo.params) params.add(item);
     planners::validate_params(params);

@@ -46,13 +46,13 @@ std::vector<double> steering_samples(double max_steer, int n) {
 
 }  // namespace
 
-DynamicHybridAStar::DynamicHybridAStar(const sim::Scenario& scenario,
+DynamicHybridAStar::DynamicHybridAStar(sim::ScenarioPtr scenario,
                                        const DynamicHybridAStarParams& params)
-    : scenario_(scenario), params_(params), grid_(scenario, 0.1) {}
+    : scenario_(scenario), params_(params), grid_(*scenario, 0.1) {}
 
 sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
-  const auto& veh = scenario_.vehicle;
-  const double period = scenario_.simulation.planner_period;
+  const auto& veh = scenario_->vehicle;
+  const double period = scenario_->simulation.planner_period;
   const sim::Path& path = *obs.path;
   stats_ = {};
 

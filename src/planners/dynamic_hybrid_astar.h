@@ -36,14 +36,13 @@ struct DynamicHybridAStarParams {
 
 class DynamicHybridAStar final : public sim::Planner {
  public:
-  DynamicHybridAStar(const sim::Scenario& scenario, const DynamicHybridAStarParams& params);
-  DynamicHybridAStar(sim::Scenario&&, const DynamicHybridAStarParams&) = delete;  ///< would dangle
+  DynamicHybridAStar(sim::ScenarioPtr scenario, const DynamicHybridAStarParams& params);
   std::string_view name() const override { return "dynamic-hybrid-astar"; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
   sim::DecisionStats last_stats() const override { return stats_; }
 
  private:
-  const sim::Scenario& scenario_;
+  sim::ScenarioPtr scenario_;
   DynamicHybridAStarParams params_;
   DistanceGrid grid_;
   sim::DecisionStats stats_;

@@ -76,14 +76,14 @@ std::unique_ptr<sim::Planner> make_planner(const std::string& name, const Scenar
       throw InputError("--param dynamic-hybrid-astar.steering_samples=" + std::to_string(p.steering_samples) +
                        ": expected an odd number");
     }
-    return std::make_unique<DynamicHybridAStar>(sc, p);
+    return std::make_unique<DynamicHybridAStar>(context.shared_scenario(), p);
   }
   if (name == "pomdp-porca" || name == "pomdp-pref-vel") {
     const auto c = read_params(pomdp_fields(name), name, params, scenario);
     if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
       throw InputError("--param " + name + ".time_per_move: must be > 0 when " + name + ".trials=0");
     }
-    return std::make_unique<PomdpPlanner>(name, sc, models::make_motion_model(c.motion_model, sc.crowd.params),
+    return std::make_unique<PomdpPlanner>(name, context.shared_scenario(), models::make_motion_model(c.motion_model, sc.crowd.params),
                                           c.despot, c.pomdp, c.belief);
   }
   std::string names;

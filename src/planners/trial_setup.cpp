@@ -7,15 +7,15 @@
 
 namespace porca::planners {
 
-ScenarioContext::ScenarioContext(const sim::Scenario& scenario) : scenario_(scenario) {
-  if (!scenario.path.plan) {
-    initial_path_ = sim::waypoint_path(scenario);
+ScenarioContext::ScenarioContext(sim::ScenarioPtr scenario) : scenario_(scenario) {
+  if (!scenario->path.plan) {
+    initial_path_ = sim::waypoint_path(*scenario);
     return;
   }
   astar_ = std::make_unique<HybridAStar>(scenario);
-  const auto plan = astar_->plan(scenario.vehicle.start);
+  const auto plan = astar_->plan(scenario->vehicle.start);
   if (!plan.found) {
-    throw InputError(scenario.file + ": /vehicle/goal: no path from /vehicle/start to the goal (" +
+    throw InputError(scenario->file + ": /vehicle/goal: no path from /vehicle/start to the goal (" +
                      std::to_string(plan.nodes) +
                      " nodes expanded): it is enclosed or too narrow for the footprint");
   }
@@ -26,7 +26,6 @@ ScenarioContext::ScenarioContext(const sim::Scenario& scenario) : scenario_(scen
 sim::TrialResult run_named_trial(const ScenarioContext& context, const std::string& planner,
                                  const PlannerParams& params, std::uint64_t seed,
                                  std::string* trace) {
-  const auto& scenario = context.scenario();
   auto p = make_planner(planner, context, params);
   sim::TrialOptions options;
   options.trace = trace;
@@ -43,13 +42,13 @@ sim::TrialResult run_named_trial(const ScenarioContext& context, const std::stri
       return plan.found ? plan.path : nullptr;
     };
   }
-  return sim::run_trial(scenario, *p, context.initial_path(), seed, options);
+  return sim::run_trial(context.shared_scenario(), *p, context.initial_path(), seed, options);
 }
 
-sim::TrialResult run_named_trial(const sim::Scenario& scenario, const std::string& planner,
+sim::TrialResult run_named_trial(sim::ScenarioPtr scenario, const std::string& planner,
                                  const PlannerParams& params, std::uint64_t seed,
                                  std::string* trace) {
-  const ScenarioContext context(scenario);
+  const ScenarioContext context(std::move(scenario));
   return run_named_trial(context, planner, params, seed, trace);
 }
 

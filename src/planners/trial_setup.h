@@ -24,17 +24,16 @@ namespace porca::planners {
 class ScenarioContext {
  public:
   /// Throws InputError when the scenario's path must be planned and no path exists.
-  explicit ScenarioContext(const sim::Scenario& scenario);
-  /// The context keeps a reference to the scenario: a temporary one would dangle.
-  explicit ScenarioContext(sim::Scenario&&) = delete;
-  const sim::Scenario& scenario() const { return scenario_; }
+  explicit ScenarioContext(sim::ScenarioPtr scenario);
+  const sim::Scenario& scenario() const { return *scenario_; }
+  const sim::ScenarioPtr& shared_scenario() const { return scenario_; }
   std::shared_ptr<const sim::Path> initial_path() const { return initial_path_; }
   /// Null for waypoint paths.
   const HybridAStar* path_planner() const { return astar_.get(); }
   double initial_plan_ms() const { return initial_plan_ms_; }
 
  private:
-  const sim::Scenario& scenario_;
+  sim::ScenarioPtr scenario_;
   std::unique_ptr<HybridAStar> astar_;
   std::shared_ptr<const sim::Path> initial_path_;
   double initial_plan_ms_ = 0.0;
@@ -45,7 +44,7 @@ sim::TrialResult run_named_trial(const ScenarioContext& context, const std::stri
                                  std::string* trace = nullptr);
 
 /// Convenience: builds the context for one trial.
-sim::TrialResult run_named_trial(const sim::Scenario& scenario, const std::string& planner,
+sim::TrialResult run_named_trial(sim::ScenarioPtr scenario, const std::string& planner,
                                  const PlannerParams& params, std::uint64_t seed,
                                  std::string* trace = nullptr);
 

@@ -166,15 +166,18 @@ Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
 
   check_vehicle_start(s, file);
   if (!s.path.plan) check_waypoint_route(s, file);
-
-  s.obstacle_set = std::make_shared<const models::ObstacleSet>(s.obstacles);
-  s.crowd_model = models::make_motion_model(s.crowd.model, s.crowd.params);
   return s;
 }
 
-Scenario load_scenario(const std::string& path) {
+ScenarioPtr compile(Scenario spec) {
+  spec.obstacle_set = std::make_shared<const models::ObstacleSet>(spec.obstacles);
+  spec.crowd_model = models::make_motion_model(spec.crowd.model, spec.crowd.params);
+  return std::make_shared<const Scenario>(std::move(spec));
+}
+
+ScenarioPtr load_scenario(const std::string& path) {
   const auto json = read_json_file(path);
-  return parse_scenario(json, path, fs::path(path).stem().string());
+  return compile(parse_scenario(json, path, fs::path(path).stem().string()));
 }
 
 std::string resolve_scenario_path(const std::string& name_or_path) {

@@ -182,15 +182,24 @@ struct Scenario {
   SimulationSpec simulation;
   std::optional<Recording> recording;  ///< Imported scenarios only.
 
-  // Derived once, shared by every trial (immutable).
+  // Derived by compile(), shared by every trial; null in a spec that is not compiled.
   std::shared_ptr<const models::ObstacleSet> obstacle_set;
   std::shared_ptr<const models::MotionModel> crowd_model;
 };
 
-/// Reads and validates a scenario file; throws InputError naming file, JSON path, value and
-/// what is allowed.
-Scenario load_scenario(const std::string& path);
-/// The same from parsed JSON (`file` names it in messages; `name` is used when JSON has none).
+/// A compiled scenario: frozen, with its derived parts built, and shared by every world,
+/// planner and context that uses it. They hold this pointer, so none can outlive the scenario.
+using ScenarioPtr = std::shared_ptr<const Scenario>;
+
+/// A validated spec, frozen: builds the parts every trial shares (the obstacle partition and
+/// the crowd model) from the spec's fields, so that an edited spec compiles to what it says.
+ScenarioPtr compile(Scenario spec);
+
+/// Reads, validates and compiles a scenario file; throws InputError naming file, JSON path,
+/// value and what is allowed.
+ScenarioPtr load_scenario(const std::string& path);
+/// Reads and validates parsed JSON into an editable spec, not yet compiled (`file` names it in
+/// messages; `name` is used when JSON has none).
 Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
                         const std::string& name);
 

@@ -96,7 +96,7 @@ void apply_settings(nlohmann::json& root, const std::vector<ScenarioSetting>& se
   }
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<ScenarioSetting>& settings) {
+ScenarioPtr load_scenario(const std::string& path, const std::vector<ScenarioSetting>& settings) {
   if (settings.empty()) return load_scenario(path);
   auto json = read_json_file(path);
   std::string described = path;
@@ -106,7 +106,7 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioSettin
     described.append(s.text());
   }
   apply_settings(json, settings, path);
-  return parse_scenario(json, described, std::filesystem::path(path).stem().string());
+  return compile(parse_scenario(json, described, std::filesystem::path(path).stem().string()));
 }
 
 }  // namespace porca::sim

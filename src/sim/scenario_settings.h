@@ -34,6 +34,6 @@ void apply_settings(nlohmann::json& scenario_json, const std::vector<ScenarioSet
 
 /// load_scenario() with settings applied before validation. Messages name the file and the
 /// settings.
-Scenario load_scenario(const std::string& path, const std::vector<ScenarioSetting>& settings);
+ScenarioPtr load_scenario(const std::string& path, const std::vector<ScenarioSetting>& settings);
 
 }  // namespace porca::sim

@@ -253,8 +253,9 @@ std::shared_ptr<const Path> waypoint_path(const Scenario& scenario) {
   return std::make_shared<const Path>(scenario.path.waypoints);
 }
 
-TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_ptr<const Path> path,
+TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared_ptr<const Path> path,
                       std::uint64_t seed, const TrialOptions& options) {
+  const Scenario& scenario = *compiled;
   const auto wall_start = std::chrono::steady_clock::now();
   Rng crowd_rng(derive_seed(seed, "crowd"));
   Rng world_rng(derive_seed(seed, "world"));
@@ -267,7 +268,7 @@ TrialResult run_trial(const Scenario& scenario, Planner& planner, std::shared_pt
   start.pose = spec.start;
   start.speed = spec.start_speed;
   start.path_arc = path->project(start.pose.position);
-  World world(scenario, generate_crowd(scenario, crowd_rng), start);
+  World world(compiled, generate_crowd(scenario, crowd_rng), start);
 
   TrialResult r;
   r.scenario = scenario.name;

@@ -70,7 +70,7 @@ struct TrialOptions {
 };
 
 /// Runs one trial. `path` is the initial path (the scenario's waypoints or a planned one).
-TrialResult run_trial(const Scenario& scenario, Planner& planner,
+TrialResult run_trial(const ScenarioPtr& scenario, Planner& planner,
                       std::shared_ptr<const Path> path, std::uint64_t seed,
                       const TrialOptions& options = {});
 

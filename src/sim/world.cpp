@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <box2d/box2d.h>
 
@@ -105,8 +106,11 @@ std::vector<Pedestrian> generate_crowd(const Scenario& s, Rng& rng) {
   return crowd;
 }
 
-World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const VehicleState& vehicle)
-    : scenario_(scenario), pedestrians_(std::move(crowd)), vehicle_(vehicle) {
+World::World(ScenarioPtr scenario, std::vector<Pedestrian> crowd, const VehicleState& vehicle)
+    : scenario_(std::move(scenario)), pedestrians_(std::move(crowd)), vehicle_(vehicle) {
+  if (!scenario_ || !scenario_->obstacle_set || !scenario_->crowd_model) {
+    throw std::logic_error("World: the scenario is not compiled (sim::compile)");
+  }
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
 
@@ -127,8 +131,8 @@ World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const Vehi
       fd.userData.pointer = kTagStatic;
       body->CreateFixture(&fd);
     };
-    for (const auto& poly : scenario_.obstacles) add_loop(poly);
-    const Box& b = scenario_.bounds;
+    for (const auto& poly : scenario_->obstacles) add_loop(poly);
+    const Box& b = scenario_->bounds;
     add_loop({b.min, Vec2(b.min.x(), b.max.y()), b.max, Vec2(b.max.x(), b.min.y())});
   }
 
@@ -160,13 +164,13 @@ World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const Vehi
 
   for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
     if (!index_of_id_.emplace(pedestrians_[i].id, i).second) {
-      throw InputError(scenario_.file + ": two pedestrians share the id " + std::to_string(pedestrians_[i].id));
+      throw InputError(scenario_->file + ": two pedestrians share the id " + std::to_string(pedestrians_[i].id));
     }
   }
   agents_.resize(pedestrians_.size());
   step_start_.resize(pedestrians_.size());
   episodes_.resize(pedestrians_.size());
-  if (scenario_.recording) other_overlap_.assign(scenario_.recording->vehicles.size(), false);
+  if (scenario_->recording) other_overlap_.assign(scenario_->recording->vehicles.size(), false);
   update_other_vehicles();
   last_min_clearance_ = clearance();
 }
@@ -174,7 +178,7 @@ World::World(const Scenario& scenario, std::vector<Pedestrian> crowd, const Vehi
 World::~World() = default;
 
 models::VehicleAgent World::vehicle_agent() const {
-  return sim::vehicle_agent(scenario_.vehicle, vehicle_.pose, vehicle_.speed);
+  return sim::vehicle_agent(scenario_->vehicle, vehicle_.pose, vehicle_.speed);
 }
 
 double World::clearance() const {
@@ -195,8 +199,8 @@ std::optional<std::size_t> World::index_of(int id) const {
 void World::update_other_vehicles() {
   others_.clear();
   other_ids_.clear();
-  if (!scenario_.recording) return;
-  for (const auto& v : scenario_.recording->vehicles) {
+  if (!scenario_->recording) return;
+  for (const auto& v : scenario_->recording->vehicles) {
     if (!track_covers<VehicleSample>(v.track, time_)) continue;
     others_.push_back(recorded_vehicle_at(v, time_));
     other_ids_.push_back(v.id);
@@ -230,8 +234,8 @@ void World::update_presence() {
 }
 
 void World::update_preferred_velocities(Rng& rng) {
-  const double dt = scenario_.simulation.physics_dt();
-  const auto& crowd = scenario_.crowd;
+  const double dt = scenario_->simulation.physics_dt();
+  const auto& crowd = scenario_->crowd;
   for (std::size_t i = 0; i < pedestrians_.size(); ++i) {
     Pedestrian& p = pedestrians_[i];
     if (!p.present) continue;
@@ -254,7 +258,7 @@ void World::update_preferred_velocities(Rng& rng) {
       p.agent.pref_velocity = Vec2::Zero();
       continue;
     }
-    Vec2 goal = scenario_.goals[static_cast<std::size_t>(p.intention)];
+    Vec2 goal = scenario_->goals[static_cast<std::size_t>(p.intention)];
     if ((goal - p.agent.position).norm() <= crowd.goal_radius) {
       if (crowd.at_goal == AtGoal::kExit) {
         leave(i);
@@ -266,11 +270,11 @@ void World::update_preferred_velocities(Rng& rng) {
         continue;
       }
       // A new goal, uniformly among the others.
-      const auto n = scenario_.goals.size();
+      const auto n = scenario_->goals.size();
       auto next = static_cast<int>(rng.below(n - 1));
       if (next >= p.intention) ++next;
       p.intention = next;
-      goal = scenario_.goals[static_cast<std::size_t>(next)];
+      goal = scenario_->goals[static_cast<std::size_t>(next)];
     }
     p.agent.pref_velocity = models::preferred_velocity_toward(p.agent.position, goal, p.pref_speed, dt);
     if (crowd.noise > 0) {
@@ -280,7 +284,7 @@ void World::update_preferred_velocities(Rng& rng) {
 }
 
 const std::vector<int>& World::step(double speed, double steering, const Path& path, Rng& rng) {
-  const double dt = scenario_.simulation.physics_dt();
+  const double dt = scenario_->simulation.physics_dt();
   update_preferred_velocities(rng);
 
   // Phase one: every present pedestrian's new velocity from this snapshot (replayed people are
@@ -300,9 +304,9 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
   }
   crowd_vehicles_.assign(1, vehicle_agent());
   crowd_vehicles_.insert(crowd_vehicles_.end(), others_.begin(), others_.end());
-  models::CrowdView view{agents_, scenario_.obstacle_set.get(), crowd_vehicles_, simulated_};
+  models::CrowdView view{agents_, scenario_->obstacle_set.get(), crowd_vehicles_, simulated_};
   workspace_.updates.resize(agents_.size());
-  scenario_.crowd_model->compute(view, dt, workspace_.updates, workspace_);
+  scenario_->crowd_model->compute(view, dt, workspace_.updates, workspace_);
   for (std::size_t k = 0; k < active_.size(); ++k) {
     const std::size_t i = active_[k];
     if (!bodies_[i]) continue;
@@ -312,8 +316,8 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
   }
 
   // The vehicle moves by its own kinematics while Box2D moves the pedestrians.
-  const models::VehicleSweep sweep = vehicle_sweep(scenario_.vehicle, vehicle_.pose, speed, steering, dt);
-  const Pose next = step_pose(scenario_.vehicle, vehicle_.pose, speed, steering, dt);
+  const models::VehicleSweep sweep = vehicle_sweep(scenario_->vehicle, vehicle_.pose, speed, steering, dt);
+  const Pose next = step_pose(scenario_->vehicle, vehicle_.pose, speed, steering, dt);
   for (std::size_t i = 0; i < pedestrians_.size(); ++i) step_start_[i] = pedestrians_[i].agent.position;
   world_->Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
 
@@ -340,15 +344,15 @@ const std::vector<int>& World::step(double speed, double steering, const Path& p
 
 void World::measure_vehicle_contacts(double speed) {
   vehicle_contacts_.clear();
-  if (!scenario_.recording) return;
+  if (!scenario_->recording) return;
   const models::Footprint ours(vehicle_agent());
-  const auto& recorded = scenario_.recording->vehicles;
+  const auto& recorded = scenario_->recording->vehicles;
   std::size_t k = 0;  // others_ holds the present ones, in recorded order
   for (std::size_t v = 0; v < recorded.size(); ++v) {
     const bool present = k < other_ids_.size() && other_ids_[k] == recorded[v].id;
     const bool overlap = present && models::footprints_overlap(ours, models::Footprint(others_[k]));
     if (present) ++k;
-    if (overlap && !other_overlap_[v] && speed > scenario_.simulation.collision_speed) {
+    if (overlap && !other_overlap_[v] && speed > scenario_->simulation.collision_speed) {
       vehicle_contacts_.push_back(recorded[v].id);
     }
     other_overlap_[v] = overlap;
@@ -358,7 +362,7 @@ void World::measure_vehicle_contacts(double speed) {
 void World::measure_contacts(const models::VehicleSweep& sweep, double speed) {
   new_collisions_.clear();
   contacts_.clear();
-  const bool moving = speed > scenario_.simulation.collision_speed;
+  const bool moving = speed > scenario_->simulation.collision_speed;
   const models::SweptFootprint footprint(sweep);
   double best = std::numeric_limits<double>::infinity();
   for (const std::size_t i : active_) {

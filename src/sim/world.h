@@ -58,14 +58,12 @@ std::vector<Pedestrian> generate_crowd(const Scenario& scenario, Rng& crowd_rng)
 
 class World {
  public:
-  World(const Scenario& scenario, std::vector<Pedestrian> crowd, const VehicleState& vehicle);
-  /// The world keeps a reference to the scenario: a temporary one would dangle.
-  World(Scenario&&, std::vector<Pedestrian>, const VehicleState&) = delete;
+  World(ScenarioPtr scenario, std::vector<Pedestrian> crowd, const VehicleState& vehicle);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  const Scenario& scenario() const { return scenario_; }
+  const Scenario& scenario() const { return *scenario_; }
   /// Every pedestrian of the trial, present or not (Pedestrian::present).
   const std::vector<Pedestrian>& pedestrians() const { return pedestrians_; }
   /// The index in pedestrians() of the pedestrian with this id, if any. Ids are what observations,
@@ -113,7 +111,7 @@ class World {
   void leave(std::size_t i);
   void update_other_vehicles();
 
-  const Scenario& scenario_;
+  ScenarioPtr scenario_;
   std::vector<Pedestrian> pedestrians_;
   VehicleState vehicle_;
   double time_ = 0.0;

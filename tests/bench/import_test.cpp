@@ -99,7 +99,7 @@ TEST(Import, ReplayedPeopleAreWhereTheRecordingSaysAtEveryStep) {
   const sim::Scenario s = sim::parse_scenario(json, "imported", "clip");
   ASSERT_EQ(s.crowd.pedestrians.size(), 3u);
   ASSERT_TRUE(s.recording);
-  const planners::ScenarioContext context(s);
+  const planners::ScenarioContext context(sim::compile(s));
   auto planner = planners::make_planner("const-speed", context, {});
   long long checked = 0, absent = 0;
   sim::TrialOptions options;
@@ -116,7 +116,7 @@ TEST(Import, ReplayedPeopleAreWhereTheRecordingSaysAtEveryStep) {
       ++checked;
     }
   };
-  const auto r = sim::run_trial(s, *planner, context.initial_path(), 3, options);
+  const auto r = sim::run_trial(sim::compile(s), *planner, context.initial_path(), 3, options);
   EXPECT_GT(checked, 100);
   EXPECT_GT(absent, 10);  // person 1 enters at 1 s, person 3 only lives 0.7 s
   ASSERT_TRUE(r.human_travel_time_s);
@@ -141,7 +141,7 @@ TEST(Import, AClipRunsWithEveryPlannerAndRendersTheHumanDrive) {
     EXPECT_EQ(s.obstacles.size(), 1u);  // the parked vehicle
     for (const auto& name : planners::planner_names()) {
       std::string trace;
-      const auto r = planners::run_named_trial(s, name, {}, 5, &trace);
+      const auto r = planners::run_named_trial(sim::compile(s), name, {}, 5, &trace);
       EXPECT_GT(r.decisions, 0) << crowd << " " << name;
       EXPECT_TRUE(r.reached_goal) << crowd << " " << name;
       const auto svg = bench::render_trace_svg(nlohmann::json::parse(trace), {}, nullptr, "trace");

@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     v.speed = s.vehicle.start_speed;
     const sim::Path path(s.path.plan ? std::vector<sim::Vec2>{s.vehicle.start.position, s.vehicle.goal}
                                      : s.path.waypoints);
-    sim::World world(s, std::move(crowd), v);
+    sim::World world(sim::compile(s), std::move(crowd), v);
     Rng world_rng(2);
     for (int k = 0; k < 3; ++k) world.step(0.5 * s.vehicle.max_speed, 0.1, path, world_rng);
   } catch (const InputError&) {

@@ -17,9 +17,9 @@ namespace {
 
 using nlohmann::json;
 
-// A context keeps a reference to its scenario: it cannot be built from a temporary one.
-static_assert(!std::is_constructible_v<planners::ScenarioContext, sim::Scenario&&>);
-static_assert(std::is_constructible_v<planners::ScenarioContext, const sim::Scenario&>);
+// A context shares its compiled scenario; a spec must be compiled first (no reference to dangle).
+static_assert(!std::is_constructible_v<planners::ScenarioContext, const sim::Scenario&>);
+static_assert(std::is_constructible_v<planners::ScenarioContext, sim::ScenarioPtr>);
 
 sim::Observation straight_observation(const sim::Path& path, double speed) {
   sim::Observation obs;
@@ -54,9 +54,9 @@ TEST(Reactive, ThresholdsDecideTheAction) {
 }
 
 TEST(Reactive, WaitsForeverInTheStationaryCrowd) {
-  const auto s = sim::load_scenario(sim::resolve_scenario_path("stationary_crowd"));
+  const auto s = *sim::load_scenario(sim::resolve_scenario_path("stationary_crowd"));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const auto r = planners::run_named_trial(s, "reactive", {}, seed);
+    const auto r = planners::run_named_trial(sim::compile(s), "reactive", {}, seed);
     EXPECT_FALSE(r.reached_goal) << seed;
     EXPECT_EQ(r.collisions, 0) << seed;
   }
@@ -69,7 +69,7 @@ std::vector<double> speeds_against(const json& pedestrians, int* collisions) {
   j["vehicle"]["start_speed"] = 1.0;
   const auto s = scenario_from(j);
   std::string trace;
-  const auto r = planners::run_named_trial(s, "dynamic-hybrid-astar", {}, 1, &trace);
+  const auto r = planners::run_named_trial(sim::compile(s), "dynamic-hybrid-astar", {}, 1, &trace);
   *collisions = r.collisions;
   std::vector<double> v;
   const json t = json::parse(trace);
@@ -110,7 +110,7 @@ TEST(Planners, EveryPlannerButConstSpeedKeepsOffARecordedVehicleInTheWay) {
     "vehicles": [{"id": 7, "length": 2, "width": 1, "track": [[0, 8, 0, 1.5708, 0], [100, 8, 0, 1.5708, 0]]}]})");
   const auto s = scenario_from(j);
   for (const auto& name : planners::planner_names()) {
-    const auto r = planners::run_named_trial(s, name, {}, 3);
+    const auto r = planners::run_named_trial(sim::compile(s), name, {}, 3);
     if (name == "const-speed") {
       EXPECT_EQ(r.vehicle_contacts, 1) << name;
     } else {

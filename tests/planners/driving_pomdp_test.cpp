@@ -45,7 +45,7 @@ TEST_P(OneClock, ThePomdpsNoiseFreeStepIsTheWorldsStep) {
   start.pose = s.vehicle.start;
   start.speed = s.vehicle.start_speed;
   Rng crowd_rng(1);
-  sim::World world(s, sim::generate_crowd(s, crowd_rng), start);
+  sim::World world(sim::compile(s), sim::generate_crowd(s, crowd_rng), start);
 
   planners::DrivingPomdp::State state;
   state.arc = 0.0;
@@ -66,7 +66,7 @@ TEST_P(OneClock, ThePomdpsNoiseFreeStepIsTheWorldsStep) {
     const auto outcome = pomdp.step(predicted, 1, action, scratch);
     EXPECT_FALSE(outcome.terminal);
 
-    sim::World w(s, world.pedestrians(), start);
+    sim::World w(sim::compile(s), world.pedestrians(), start);
     Rng world_rng(2);
     const double speed = sim::commanded_speed(s.vehicle, s.simulation.planner_period, start.speed,
                                               planners::speed_action(action));

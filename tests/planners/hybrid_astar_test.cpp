@@ -49,7 +49,7 @@ void expect_drivable(const HybridAStar& astar, const planners::PathPlan& plan) {
 TEST(HybridAStar, GoesAroundAnObstacleThatBlocksTheStraightLine) {
   const auto s = scenario_from(map_json(json::parse("[[[8, 5], [12, 5], [12, 15], [8, 15]]]"),
                                         json::array({2, 10}), json::array({18, 10})));
-  const HybridAStar astar(s);
+  const HybridAStar astar(sim::compile(s));
   // The straight line collides.
   bool straight_hits = false;
   for (double x = 2; x <= 18; x += 0.2) straight_hits |= !astar.pose_free({{x, 10}, 0.0});
@@ -80,7 +80,7 @@ TEST(HybridAStar, RandomMapsGiveDrivablePathsAndAnAdmissibleHeuristic) {
     } catch (const InputError&) {
       continue;  // goal or start inside an obstacle: not a test case
     }
-    const HybridAStar astar(s);
+    const HybridAStar astar(sim::compile(s));
     if (!astar.pose_free(s.vehicle.start)) continue;
     const auto plan = astar.plan(s.vehicle.start);
     if (!plan.found) continue;
@@ -106,7 +106,7 @@ TEST(HybridAStar, EnclosedGoalGivesNoPath) {
       [[10, 15], [15, 15], [15, 16], [10, 16]],
       [[10, 11], [11, 11], [11, 15], [10, 15]]])");
   const auto s = scenario_from(map_json(ring, json::array({3, 3}), json::array({13, 13})));
-  EXPECT_FALSE(HybridAStar(s).plan(s.vehicle.start).found);
+  EXPECT_FALSE(HybridAStar(sim::compile(s)).plan(s.vehicle.start).found);
 }
 
 TEST(HybridAStar, AGapNarrowerThanTheVehicleGivesNoPathAfterSearchingEverything) {
@@ -118,7 +118,7 @@ TEST(HybridAStar, AGapNarrowerThanTheVehicleGivesNoPathAfterSearchingEverything)
       [[10, 11], [11, 11], [11, 12.5], [10, 12.5]],
       [[10, 13.5], [11, 13.5], [11, 15], [10, 15]]])");
   const auto s = scenario_from(map_json(ring, json::array({3, 3}), json::array({13, 13})));
-  const auto plan = HybridAStar(s).plan(s.vehicle.start);
+  const auto plan = HybridAStar(sim::compile(s)).plan(s.vehicle.start);
   EXPECT_FALSE(plan.found);
   EXPECT_GT(plan.nodes, 1000);  // it searched, and stopped when nothing was left
 }

@@ -43,7 +43,7 @@ std::string error_of(const planners::ScenarioContext& context, const std::string
 
 TEST(PlannerFields, EveryNumericParameterRejectsValuesBeyondItsRange) {
   const auto sc = corridor();
-  const planners::ScenarioContext context(sc);
+  const planners::ScenarioContext context(sim::compile(sc));
   int checked = 0;
   for (const auto& info : planners::planner_infos()) {
     for (const auto& f : info.params) {
@@ -72,7 +72,7 @@ TEST(PlannerFields, BoundsAndDefaultsNamingScenarioFieldsFollowTheScenario) {
   const auto sc = corridor();
   const auto speed = planners::read_params(planners::const_speed_fields(), "const-speed", {}, planners::resolver(sc));
   EXPECT_DOUBLE_EQ(speed.speed, 0.5);  // vehicle.default_speed
-  const planners::ScenarioContext context(sc);
+  const planners::ScenarioContext context(sim::compile(sc));
   EXPECT_EQ(error_of(context, "const-speed", "const-speed.speed=0.8"), "");
   EXPECT_EQ(error_of(context, "const-speed", "const-speed.speed=0.81"),
             "--param const-speed.speed=0.81: expected a number in (0, 0.8]");
@@ -116,7 +116,7 @@ TEST(PlannerFields, InfinityIsAllowedWhereTheTableSaysSo) {
 
 TEST(PlannerFields, ChoicesAreCheckedAgainstTheirList) {
   const auto sc = corridor();
-  const planners::ScenarioContext context(sc);
+  const planners::ScenarioContext context(sim::compile(sc));
   EXPECT_EQ(error_of(context, "pomdp-porca", "pomdp-porca.belief_likelihood=exact"),
             "--param pomdp-porca.belief_likelihood=exact: expected one of pref-vel | model");
   planners::PlannerParams p;

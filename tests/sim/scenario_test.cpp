@@ -25,7 +25,7 @@ TEST(Scenario, EveryShippedScenarioValidatesAndPlacesItsCrowd) {
   ASSERT_GE(files.size(), 3u);
   for (const auto& f : files) {
     SCOPED_TRACE(f);
-    const auto s = sim::load_scenario(f);
+    const auto s = *sim::load_scenario(f);
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
       Rng rng(seed);
       EXPECT_NO_THROW(sim::generate_crowd(s, rng));

@@ -20,9 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-// Objects that keep a reference to their scenario cannot be built from a temporary one.
-static_assert(!std::is_constructible_v<sim::World, sim::Scenario&&, std::vector<sim::Pedestrian>, const sim::VehicleState&>);
-static_assert(std::is_constructible_v<sim::World, const sim::Scenario&, std::vector<sim::Pedestrian>, const sim::VehicleState&>);
+// A world shares its compiled scenario; a spec must be compiled first (no reference to dangle).
+static_assert(!std::is_constructible_v<sim::World, const sim::Scenario&, std::vector<sim::Pedestrian>, const sim::VehicleState&>);
+static_assert(std::is_constructible_v<sim::World, sim::ScenarioPtr, std::vector<sim::Pedestrian>, const sim::VehicleState&>);
 
 TEST(World, DrivingIntoAStandingPedestrianIsExactlyOneCollision) {
   // Pref-Vel with the stop intention never moves aside: the vehicle drives through it.
@@ -30,7 +30,7 @@ TEST(World, DrivingIntoAStandingPedestrianIsExactlyOneCollision) {
     "model": "pref-vel", "noise": 0,
     "pedestrians": [{"position": [8, 0.1], "intention": "stop"}]})")));
   FixedSpeed planner(0.8);
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1);
   EXPECT_TRUE(r.reached_goal);
   EXPECT_EQ(r.collisions, 1);
   EXPECT_TRUE(r.collided);
@@ -44,7 +44,7 @@ TEST(World, APedestrianWalkingIntoAStoppedVehicleIsNotACollision) {
   FixedSpeed planner(0.0);
   sim::Scenario limited = s;
   limited.simulation.time_limit = 15;
-  const auto r = sim::run_trial(limited, planner, sim::waypoint_path(limited), 1);
+  const auto r = sim::run_trial(sim::compile(limited), planner, sim::waypoint_path(limited), 1);
   EXPECT_FALSE(r.reached_goal);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.contacts, 0);
@@ -75,7 +75,7 @@ TEST(World, ASixMillimetreGapBesideTheFlankIsNoContact) {
   crowd["pedestrians"].push_back({{"position", {4.0, lateral}}, {"intention", "stop"}});
   const auto s = scenario_from(corridor_json(crowd));
   FixedSpeed planner(0.36);
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1);
   ASSERT_TRUE(r.reached_goal);
   EXPECT_EQ(r.contacts, 0);
   EXPECT_EQ(r.collisions, 0);
@@ -91,7 +91,7 @@ TEST(World, ASeventeenMillimetreOverlapIsACollisionWhateverTheNextSpeed) {
   auto s = scenario_from(corridor_json(crowd));
   s.simulation.time_limit = 3.0;
   SpeedSchedule planner({0.36, 0.36, 0.36, 0.002});
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1);
   EXPECT_EQ(r.collisions, 1);
   EXPECT_EQ(r.contacts, 1);
   EXPECT_NEAR(r.min_clearance_m, -0.0167 - 6 * 0.002 / 3, 1e-6);
@@ -119,7 +119,7 @@ TEST(World, AFastCrossingBetweenTwoStepEndsIsCaught) {
   vs.pose = s.vehicle.start;
   vs.speed = v;
   Rng crowd_rng(1);
-  sim::World world(s, sim::generate_crowd(s, crowd_rng), vs);
+  sim::World world(sim::compile(s), sim::generate_crowd(s, crowd_rng), vs);
   EXPECT_GT(world.clearance(), 0.1);
   Rng rng(2);
   const auto& hits = world.step(v, 0.0, *sim::waypoint_path(s), rng);
@@ -137,7 +137,7 @@ TEST(World, TouchedByAStandingVehicleThatDrivesOnIsOneCollision) {
   auto s = scenario_from(corridor_json(crowd));
   s.simulation.time_limit = 4.0;
   SpeedSchedule planner({0.3, 0.0, 0.0, 0.0, 0.6});
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1);
   EXPECT_EQ(r.collisions, 1);
   EXPECT_EQ(r.contacts, 1);
 }
@@ -150,7 +150,7 @@ TEST(World, APedestrianCatchingUpFromBehindIsAContactNotACollision) {
   j["goals"] = json::parse("[[20, 0]]");
   const auto s = scenario_from(j);
   FixedSpeed planner(0.4);
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1);
   EXPECT_GE(r.contacts, 1);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_FALSE(r.collided);
@@ -160,7 +160,7 @@ TEST(World, AClearPathTakesItsLengthOverMaxSpeedPlusTheAccelerationTime) {
   const auto s = scenario_from(corridor_json(json::parse(R"({
     "noise": 0, "pedestrians": [{"position": [-3, 7], "intention": "stop"}]})")));
   FixedAction planner(sim::SpeedAction::kAccelerate);
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1);
   ASSERT_TRUE(r.reached_goal);
   // 16 m less the 0.5 m tolerance at 1 m/s, plus the ramp: 0 -> 1 m/s in three 1/3 s steps
   // covers 2/3 m in 1 s, i.e. it costs 1/3 s; arrival is counted at the end of a step.
@@ -189,7 +189,7 @@ TEST(World, PedestriansNeverOverlapStaticObstacles) {
   std::string trace;
   sim::TrialOptions opts;
   opts.trace = &trace;
-  sim::run_trial(s, planner, sim::waypoint_path(s), 7, opts);
+  sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 7, opts);
   const auto t = json::parse(trace);
   int checked = 0;
   for (const auto& step : t["steps"]) {
@@ -212,7 +212,7 @@ TEST(World, TheStopIntentionStandsUntilTheVehicleComesCloseThenStepsAside) {
   std::string trace;
   sim::TrialOptions opts;
   opts.trace = &trace;
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1, opts);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1, opts);
   EXPECT_EQ(r.collisions, 0);
   const auto t = json::parse(trace);
   double max_far_motion = 0.0, max_lateral = 0.0;
@@ -240,7 +240,7 @@ TEST(World, ARecordedVehicleInTheWayIsAVehicleContactNotACollision) {
   std::string trace;
   sim::TrialOptions options;
   options.trace = &trace;
-  const auto r = sim::run_trial(s, planner, sim::waypoint_path(s), 1, options);
+  const auto r = sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1, options);
   EXPECT_TRUE(r.reached_goal);
   EXPECT_EQ(r.vehicle_contacts, 1);
   EXPECT_EQ(r.collisions, 0);
@@ -261,7 +261,7 @@ TEST(World, PeopleComeAndGo) {
   options.on_step = [&](const sim::World& w) {
     seen.push_back({w.time(), {w.pedestrians()[0].present, w.pedestrians()[1].present}});
   };
-  sim::run_trial(s, planner, sim::waypoint_path(s), 1, options);
+  sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 1, options);
   for (const auto& [t, present] : seen) {
     if (t < 8.0) {
       EXPECT_EQ(present[0], t >= 2.0 - 1e-9) << t;
@@ -282,22 +282,22 @@ TEST(World, IdsAreLookedUpNotAssumedToBeIndices) {
   crowd[1].id = 7;
   sim::VehicleState start;
   start.pose = s.vehicle.start;
-  const sim::World w(s, crowd, start);
+  const sim::World w(sim::compile(s), crowd, start);
   EXPECT_EQ(w.index_of(40), std::optional<std::size_t>(0));
   EXPECT_EQ(w.index_of(7), std::optional<std::size_t>(1));
   EXPECT_FALSE(w.index_of(1));
   crowd[1].id = 40;
-  EXPECT_THROW(sim::World(s, crowd, start), InputError);
+  EXPECT_THROW(sim::World(sim::compile(s), crowd, start), InputError);
 }
 
 TEST(World, SameSeedGivesAByteIdenticalTrace) {
-  const auto s = sim::load_scenario(sim::resolve_scenario_path("oncoming_crowd"));
+  const auto s = *sim::load_scenario(sim::resolve_scenario_path("oncoming_crowd"));
   const auto trace_of = [&](std::uint64_t seed) {
     std::string trace;
     FixedSpeed planner(0.6);
     sim::TrialOptions options;
     options.trace = &trace;
-    sim::run_trial(s, planner, sim::waypoint_path(s), seed, options);
+    sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), seed, options);
     return trace;
   };
   const std::string a = trace_of(11);
@@ -311,11 +311,11 @@ TEST(World, SameSeedGivesAByteIdenticalTrace) {
 TEST(World, TrialsOnOneAndTwoThreadsAgree) {
   // The oncoming crowd's 30 people at a fixed speed: the world alone (whole benchmark runs with every
   // planner are compared across thread counts by BenchCli.OneAndTwoThreadsGiveTheSameSummary).
-  const auto s = sim::load_scenario(sim::resolve_scenario_path("oncoming_crowd"));
+  const auto s = *sim::load_scenario(sim::resolve_scenario_path("oncoming_crowd"));
   const auto path = sim::waypoint_path(s);
   const auto trial = [&](int i) {
     FixedSpeed planner(0.6);
-    return sim::run_trial(s, planner, path, 100 + static_cast<unsigned>(i)).to_json(false).dump();
+    return sim::run_trial(sim::compile(s), planner, path, 100 + static_cast<unsigned>(i)).to_json(false).dump();
   };
   const int n = 4;
   std::vector<std::string> one(n), two(n);
@@ -326,7 +326,7 @@ TEST(World, TrialsOnOneAndTwoThreadsAgree) {
 }
 
 TEST(World, GeneratedCrowdsKeepTheirGapsAndIntentions) {
-  const auto s = sim::load_scenario(sim::resolve_scenario_path("stationary_crowd"));
+  const auto s = *sim::load_scenario(sim::resolve_scenario_path("stationary_crowd"));
   Rng rng(5);
   const auto crowd = sim::generate_crowd(s, rng);
   ASSERT_EQ(crowd.size(), static_cast<std::size_t>(s.crowd.generators.at(0).count));

@@ -18,28 +18,28 @@ constexpr double kOctileExcess = 1.0823922002923940;  // sqrt(4 - 2 sqrt 2)
 constexpr double kGoalReach = 0.3;  // m: a node this close to the goal ends the search
 }  // namespace
 
-HybridAStar::HybridAStar(const sim::Scenario& scenario, const HybridAStarParams& params)
-    : scenario_(scenario), params_(params), grid_(scenario, 0.1),
-      radius_(scenario.vehicle.wheelbase / std::tan(scenario.vehicle.max_steer)),
-      goal_(scenario.vehicle.goal) {
+HybridAStar::HybridAStar(sim::ScenarioPtr scenario, const HybridAStarParams& params)
+    : scenario_(scenario), params_(params), grid_(*scenario, 0.1),
+      radius_(scenario->vehicle.wheelbase / std::tan(scenario->vehicle.max_steer)),
+      goal_(scenario->vehicle.goal) {
   // 2-D Dijkstra from the goal over cells a feasible footprint centre can occupy.
-  const Vec2 size = scenario.bounds.max - scenario.bounds.min;
+  const Vec2 size = scenario->bounds.max - scenario->bounds.min;
   hcols_ = static_cast<int>(std::ceil(size.x() / params_.cell));
   hrows_ = static_cast<int>(std::ceil(size.y() / params_.cell));
   hdist_.assign(static_cast<std::size_t>(hcols_ * hrows_), kInf);
   const double half_diag = params_.cell * M_SQRT1_2;
   // A feasible centre is at least width/2 + margin from the static map (its covering discs are
   // clear); a cell is open when its centre could be within half a diagonal of such a point.
-  const double need = 0.5 * scenario.vehicle.width + params_.margin - half_diag;
+  const double need = 0.5 * scenario->vehicle.width + params_.margin - half_diag;
   std::vector<char> open(hdist_.size(), 0);
   for (int r = 0; r < hrows_; ++r) {
     for (int q = 0; q < hcols_; ++q) {
-      const Vec2 c = scenario.bounds.min + params_.cell * Vec2(q + 0.5, r + 0.5);
+      const Vec2 c = scenario->bounds.min + params_.cell * Vec2(q + 0.5, r + 0.5);
       open[static_cast<std::size_t>(r * hcols_ + q)] = grid_.clearance(c) + 0.1 * M_SQRT1_2 >= need;
     }
   }
   const auto cell_of = [&](const Vec2& p) {
-    const Vec2 g = (p - scenario.bounds.min) / params_.cell;
+    const Vec2 g = (p - scenario->bounds.min) / params_.cell;
     const int q = std::clamp(static_cast<int>(std::floor(g.x())), 0, hcols_ - 1);
     const int r = std::clamp(static_cast<int>(std::floor(g.y())), 0, hrows_ - 1);
     return r * hcols_ + q;
@@ -72,7 +72,7 @@ HybridAStar::HybridAStar(const sim::Scenario& scenario, const HybridAStarParams&
 }
 
 double HybridAStar::grid_heuristic(const Vec2& p) const {
-  const Vec2 g = (p - scenario_.bounds.min) / params_.cell;
+  const Vec2 g = (p - scenario_->bounds.min) / params_.cell;
   const int q = static_cast<int>(std::floor(g.x()));
   const int r = static_cast<int>(std::floor(g.y()));
   if (q < 0 || r < 0 || q >= hcols_ || r >= hrows_) return kInf;
@@ -99,7 +99,7 @@ double HybridAStar::heuristic(const sim::Pose& pose) const {
 
 long long HybridAStar::cell_of(const sim::Pose& p) const {
   const int bins = params_.heading_bins;
-  const Vec2 g = (p.position - scenario_.bounds.min) / params_.cell;
+  const Vec2 g = (p.position - scenario_->bounds.min) / params_.cell;
   const int q = static_cast<int>(std::floor(g.x()));
   const int r = static_cast<int>(std::floor(g.y()));
   if (q < 0 || r < 0 || q >= hcols_ || r >= hrows_) return -1;
@@ -127,7 +127,7 @@ HybridAStar::Shot HybridAStar::analytic_shot(const sim::Pose& from) const {
 PathPlan HybridAStar::plan(const sim::Pose& start) const {
   const auto t0 = std::chrono::steady_clock::now();
   PathPlan result;
-  const auto& veh = scenario_.vehicle;
+  const auto& veh = scenario_->vehicle;
   const int nsteer = params_.steer_samples;
   std::vector<double> steers(static_cast<std::size_t>(nsteer));
   for (int k = 0; k < nsteer; ++k) {

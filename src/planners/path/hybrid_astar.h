@@ -51,8 +51,7 @@ struct PathPlan {
 class HybridAStar {
  public:
   /// Builds the distance grid and the 2-D heuristic grid from the goal once.
-  HybridAStar(const sim::Scenario& scenario, const HybridAStarParams& params = {});
-  HybridAStar(sim::Scenario&&, const HybridAStarParams& = {}) = delete;  ///< keeps a reference: would dangle
+  HybridAStar(sim::ScenarioPtr scenario, const HybridAStarParams& params = {});
 
   /// Plans from `start` to the scenario's vehicle goal. The start pose itself is not checked
   /// (the vehicle may have drifted close to an obstacle); everything after it is.
@@ -77,7 +76,7 @@ class HybridAStar {
   /// The search's (x, y, heading) cell of a pose, or -1 outside the grid.
   long long cell_of(const sim::Pose& p) const;
 
-  const sim::Scenario& scenario_;
+  sim::ScenarioPtr scenario_;
   HybridAStarParams params_;
   DistanceGrid grid_;
   double radius_;

@@ -4,11 +4,11 @@
 
 namespace porca::planners {
 
-PomdpPlanner::PomdpPlanner(std::string name, const sim::Scenario& scenario,
+PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
                            const DrivingPomdpParams& pomdp, const BeliefParams& belief)
     : name_(std::move(name)), scenario_(scenario), model_(std::move(model)),
-      despot_params_(despot), pomdp_params_(pomdp), belief_(scenario, *model_, belief) {}
+      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, *model_, belief) {}
 
 sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   belief_.update(obs);
@@ -53,7 +53,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
       p.intention = k;
     }
   }
-  const DrivingPomdp pomdp(scenario_, *model_, *obs.path, pomdp_params_, obs.vehicles);
+  const DrivingPomdp pomdp(*scenario_, *model_, *obs.path, pomdp_params_, obs.vehicles);
   Despot<DrivingPomdp> despot(pomdp, despot_params_);
   DespotStats ds;
   const int a = despot.search(particles_, rng.next(), &ds);

@@ -17,11 +17,9 @@ namespace porca::planners {
 class PomdpPlanner final : public sim::Planner {
  public:
   /// `name`: "pomdp-porca" or "pomdp-pref-vel"; `model`: the motion model inside the POMDP.
-  PomdpPlanner(std::string name, const sim::Scenario& scenario,
+  PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
                const DrivingPomdpParams& pomdp, const BeliefParams& belief);
-  PomdpPlanner(std::string, sim::Scenario&&, std::unique_ptr<models::MotionModel>, const DespotParams&,
-               const DrivingPomdpParams&, const BeliefParams&) = delete;  ///< keeps a reference: would dangle
   std::string_view name() const override { return name_; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
   sim::DecisionStats last_stats() const override { return stats_; }
@@ -35,7 +33,7 @@ class PomdpPlanner final : public sim::Planner {
 
  private:
   std::string name_;
-  const sim::Scenario& scenario_;
+  sim::ScenarioPtr scenario_;
   std::unique_ptr<models::MotionModel> model_;
   DespotParams despot_params_;
   DrivingPomdpParams pomdp_params_;
