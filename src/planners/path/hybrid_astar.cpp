@@ -124,49 +124,88 @@ HybridAStar::Shot HybridAStar::analytic_shot(const sim::Pose& from) const {
   return best;
 }
 
+std::vector<double> HybridAStar::steering_angles() const {
+  const int n = params_.steer_samples;
+  std::vector<double> steers(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    steers[static_cast<std::size_t>(k)] = scenario_->vehicle.max_steer * (2.0 * k / (n - 1) - 1.0);
+  }
+  return steers;
+}
+
+int HybridAStar::checks_per_step() const {
+  return std::max(1, static_cast<int>(std::ceil(params_.step / params_.check_spacing)));
+}
+
+std::optional<sim::Pose> HybridAStar::drive_step(const sim::Pose& from, double steer) const {
+  const int checks = checks_per_step();
+  sim::Pose p = from;
+  for (int s = 1; s <= checks; ++s) {
+    p = sim::step_pose(scenario_->vehicle, from, 1.0, steer, params_.step * s / checks);
+    if (!pose_free(p)) return std::nullopt;
+  }
+  return p;
+}
+
+void HybridAStar::walk_back(const std::vector<SearchNode>& nodes, int goal_node, const std::vector<sim::Pose>& tail,
+                            const std::vector<double>& steers, PathPlan& result) const {
+  std::vector<int> chain;
+  for (int i = goal_node; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  const int checks = checks_per_step();
+  std::vector<sim::Pose> poses{nodes.front().pose};
+  for (std::size_t j = 1; j < chain.size(); ++j) {
+    const SearchNode& from = nodes[static_cast<std::size_t>(chain[j - 1])];
+    const SearchNode& to = nodes[static_cast<std::size_t>(chain[j])];
+    const double steer = steers[static_cast<std::size_t>(to.steer)];
+    for (int s = 1; s <= checks; ++s) {
+      poses.push_back(sim::step_pose(scenario_->vehicle, from.pose, 1.0, steer, params_.step * s / checks));
+    }
+  }
+  poses.insert(poses.end(), tail.begin(), tail.end());
+  if (tail.empty()) {
+    if (result.cost == 0.0) result.cost = nodes[static_cast<std::size_t>(goal_node)].g;
+    sim::Pose g;
+    g.position = goal_;
+    g.heading = poses.back().heading;
+    if ((g.position - poses.back().position).norm() > 1e-9) poses.push_back(g);
+  }
+  std::vector<Vec2> points;
+  for (const auto& p : poses) points.push_back(p.position);
+  result.path = std::make_shared<const sim::Path>(points);
+  result.poses = std::move(poses);
+  result.length_m = result.path->length();
+  result.found = true;
+}
+
 PathPlan HybridAStar::plan(const sim::Pose& start) const {
   const auto t0 = std::chrono::steady_clock::now();
   PathPlan result;
   const auto& veh = scenario_->vehicle;
-  const int nsteer = params_.steer_samples;
-  std::vector<double> steers(static_cast<std::size_t>(nsteer));
-  for (int k = 0; k < nsteer; ++k) {
-    steers[static_cast<std::size_t>(k)] = veh.max_steer * (2.0 * k / (nsteer - 1) - 1.0);
-  }
-  const int center_steer = nsteer / 2;
+  const std::vector<double> steers = steering_angles();
+  const int nsteer = static_cast<int>(steers.size());
 
-  struct Node {
-    sim::Pose pose;
-    double g;
-    int parent;
-    int steer;
-  };
-  std::vector<Node> nodes;
+  std::vector<SearchNode> nodes;
   nodes.reserve(4096);
-  const int bins = params_.heading_bins;
   const std::size_t cells = static_cast<std::size_t>(hcols_) * static_cast<std::size_t>(hrows_) *
-                            static_cast<std::size_t>(bins);
+                            static_cast<std::size_t>(params_.heading_bins);
   std::vector<float> best_g(cells, std::numeric_limits<float>::infinity());
   std::vector<char> closed(cells, 0);
-  const auto cell3 = [this](const sim::Pose& p) { return cell_of(p); };
 
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  nodes.push_back({start, 0.0, -1, center_steer});
+  nodes.push_back({start, 0.0, -1, nsteer / 2});
   open.emplace(heuristic(start), 0);
-  const long long start_cell = cell3(start);
+  const long long start_cell = cell_of(start);
   if (start_cell >= 0) best_g[static_cast<std::size_t>(start_cell)] = 0.0f;
 
   int goal_node = -1;
   std::vector<sim::Pose> tail;  // analytic shot after goal_node
-  const double spacing = params_.check_spacing;
-  const int checks = std::max(1, static_cast<int>(std::ceil(params_.step / spacing)));
-
   while (!open.empty() && result.nodes < params_.max_expansions) {
     const int idx = open.top().second;
     open.pop();
-    const Node node = nodes[static_cast<std::size_t>(idx)];
-    const long long c = cell3(node.pose);
+    const SearchNode node = nodes[static_cast<std::size_t>(idx)];
+    const long long c = cell_of(node.pose);
     if (c >= 0) {
       if (closed[static_cast<std::size_t>(c)] && idx != 0) continue;
       closed[static_cast<std::size_t>(c)] = 1;
@@ -188,55 +227,21 @@ PathPlan HybridAStar::plan(const sim::Pose& start) const {
     }
     for (int k = 0; k < nsteer; ++k) {
       const double steer = steers[static_cast<std::size_t>(k)];
-      sim::Pose p = node.pose;
-      bool free = true;
-      for (int s = 1; s <= checks && free; ++s) {
-        p = sim::step_pose(veh, node.pose, 1.0, steer, params_.step * s / checks);
-        free = pose_free(p);
-      }
-      if (!free) continue;
-      const long long nc = cell3(p);
+      const auto p = drive_step(node.pose, steer);
+      if (!p) continue;
+      const long long nc = cell_of(*p);
       if (nc < 0 || closed[static_cast<std::size_t>(nc)]) continue;
       const double g = node.g + params_.step * (1.0 + params_.steer_penalty * std::fabs(steer) / veh.max_steer) +
                        (k != node.steer ? params_.steer_change_penalty : 0.0);
       if (g >= best_g[static_cast<std::size_t>(nc)]) continue;
-      const double h = heuristic(p);
+      const double h = heuristic(*p);
       if (!std::isfinite(h)) continue;
       best_g[static_cast<std::size_t>(nc)] = static_cast<float>(g);
-      nodes.push_back({p, g, idx, k});
+      nodes.push_back({*p, g, idx, k});
       open.emplace(g + h, static_cast<int>(nodes.size() - 1));
     }
   }
-
-  if (goal_node >= 0) {
-    // Walk back, re-driving each arc at the check spacing.
-    std::vector<int> chain;
-    for (int i = goal_node; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) chain.push_back(i);
-    std::reverse(chain.begin(), chain.end());
-    std::vector<sim::Pose> poses{start};
-    for (std::size_t j = 1; j < chain.size(); ++j) {
-      const Node& from = nodes[static_cast<std::size_t>(chain[j - 1])];
-      const Node& to = nodes[static_cast<std::size_t>(chain[j])];
-      const double steer = steers[static_cast<std::size_t>(to.steer)];
-      for (int s = 1; s <= checks; ++s) {
-        poses.push_back(sim::step_pose(veh, from.pose, 1.0, steer, params_.step * s / checks));
-      }
-    }
-    poses.insert(poses.end(), tail.begin(), tail.end());
-    if (tail.empty()) {
-      if (result.cost == 0.0) result.cost = nodes[static_cast<std::size_t>(goal_node)].g;
-      sim::Pose g;
-      g.position = goal_;
-      g.heading = poses.back().heading;
-      if ((g.position - poses.back().position).norm() > 1e-9) poses.push_back(g);
-    }
-    std::vector<Vec2> points;
-    for (const auto& p : poses) points.push_back(p.position);
-    result.path = std::make_shared<const sim::Path>(points);
-    result.poses = std::move(poses);
-    result.length_m = result.path->length();
-    result.found = true;
-  }
+  if (goal_node >= 0) walk_back(nodes, goal_node, tail, steers, result);
   result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,24 @@ class HybridAStar {
   Shot analytic_shot(const sim::Pose& from) const;
   /// The search's (x, y, heading) cell of a pose, or -1 outside the grid.
   long long cell_of(const sim::Pose& p) const;
+
+  struct SearchNode {
+    sim::Pose pose;
+    double g;    ///< Cost from the start.
+    int parent;  ///< Index of the node it was reached from; -1 for the start.
+    int steer;   ///< Index of the steering angle that reached it.
+  };
+  /// The steering angles of an expansion, evenly spaced across [-max_steer, max_steer].
+  std::vector<double> steering_angles() const;
+  /// Footprint checks along one step of arc (every check_spacing or closer).
+  int checks_per_step() const;
+  /// One step of arc from `from` at `steer`, its footprint checked along the way: the pose it
+  /// ends at, or nothing when it hits the map.
+  std::optional<sim::Pose> drive_step(const sim::Pose& from, double steer) const;
+  /// Fills `result`'s path from the chain of nodes ending at `goal_node`, each arc re-driven at the
+  /// check spacing, then `tail` (the analytic shot) or, without one, the goal point.
+  void walk_back(const std::vector<SearchNode>& nodes, int goal_node, const std::vector<sim::Pose>& tail,
+                 const std::vector<double>& steers, PathPlan& result) const;
 
   sim::ScenarioPtr scenario_;
   HybridAStarParams params_;
