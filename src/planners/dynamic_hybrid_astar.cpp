@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <unordered_set>
 
@@ -44,6 +45,86 @@ std::vector<double> steering_samples(double max_steer, int n) {
   return out;
 }
 
+constexpr sim::SpeedAction kActions[3] = {sim::SpeedAction::kAccelerate, sim::SpeedAction::kMaintain,
+                                          sim::SpeedAction::kDecelerate};
+
+/// A state of the search: (x, y, heading, speed, time) and how it was reached.
+struct Node {
+  sim::Pose pose;
+  double speed;
+  int step;    ///< Periods from now.
+  double arc;  ///< Path arc length of the pose.
+  double g;
+  int first;   ///< Index of the first move (action * steering samples + steering) from the root, -1 at the root.
+};
+
+/// One decision's search problem: the map, the predicted discs, the path and the costs.
+class Search {
+ public:
+  Search(const sim::VehicleSpec& veh, double period, const sim::Path& path, std::vector<MovingDisc> discs,
+         const DynamicHybridAStarParams& params, const DistanceGrid& grid)
+      : veh_(veh), period_(period), path_(path), discs_(std::move(discs)), params_(params), grid_(grid) {}
+
+  /// Time to the goal at full speed, along the rest of the path or straight, whichever is shorter.
+  double heuristic(const Node& n) const {
+    const double to_goal = (veh_.goal - n.pose.position).norm();
+    return std::min(std::max(0.0, path_.length() - n.arc), to_goal) / veh_.max_speed;
+  }
+
+  /// The closed-set cell: x-y cell, heading bin, speed level, step.
+  long long key(const Node& n) const {
+    const long long q = static_cast<long long>(std::floor(n.pose.position.x() / params_.cell)) & 0xffff;
+    const long long r = static_cast<long long>(std::floor(n.pose.position.y() / params_.cell)) & 0xffff;
+    double hd = std::fmod(n.pose.heading, 2 * M_PI);
+    if (hd < 0) hd += 2 * M_PI;
+    const long long b = static_cast<long long>(hd / (2 * M_PI) * params_.heading_bins) & 0xff;
+    const long long v = static_cast<long long>(std::lround(n.speed / (veh_.acceleration * period_))) & 0xff;
+    return (((((q << 16) | r) << 8) | b) << 8 | v) << 8 | (n.step & 0xff);
+  }
+
+  /// The node one period after `n` under action `a` and steering angle `steer` (move index
+  /// `move`), its footprint checked params.checks times against the map and the discs; nothing
+  /// when it hits.
+  std::optional<Node> successor(const Node& n, int a, double steer, int move) const {
+    const double dv = static_cast<int>(kActions[a]) * veh_.acceleration * period_;
+    const double v = std::clamp(n.speed + dv, 0.0, veh_.max_speed);
+    sim::Pose p = n.pose;
+    for (int c = 1; c <= params_.checks; ++c) {
+      const double t = period_ * c / params_.checks;
+      p = sim::step_pose(veh_, n.pose, v, steer, t);
+      if (collides(p, n.step * period_ + t)) return std::nullopt;
+    }
+    Node m;
+    m.pose = p;
+    m.speed = v;
+    m.step = n.step + 1;
+    m.arc = path_.project(p.position, n.arc, 2.0);
+    const double offset = (path_.point_at(m.arc) - p.position).norm();
+    m.g = n.g + period_ * (1.0 + params_.steer_penalty * std::fabs(steer) / veh_.max_steer +
+                           params_.lateral_penalty * offset) +
+          (kActions[a] != sim::SpeedAction::kMaintain && v != n.speed ? params_.speed_change_penalty : 0.0);
+    m.first = n.first >= 0 ? n.first : move;
+    return m;
+  }
+
+ private:
+  bool collides(const sim::Pose& pose, double t) const {
+    if (!grid_.footprint_free(pose, params_.static_margin)) return true;
+    const models::VehicleAgent va = sim::vehicle_agent(veh_, pose);
+    for (const auto& d : discs_) {
+      if (models::distance_to_footprint(va, d.p + t * d.v) < d.r) return true;
+    }
+    return false;
+  }
+
+  const sim::VehicleSpec& veh_;
+  double period_;
+  const sim::Path& path_;
+  std::vector<MovingDisc> discs_;
+  const DynamicHybridAStarParams& params_;
+  const DistanceGrid& grid_;
+};
+
 }  // namespace
 
 DynamicHybridAStar::DynamicHybridAStar(sim::ScenarioPtr scenario,
@@ -53,93 +134,38 @@ DynamicHybridAStar::DynamicHybridAStar(sim::ScenarioPtr scenario,
 sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
   const auto& veh = scenario_->vehicle;
   const double period = scenario_->simulation.planner_period;
-  const sim::Path& path = *obs.path;
   stats_ = {};
-
-  const std::vector<MovingDisc> peds = moving_discs(obs, params_.range, params_.safety_margin);
-  struct Node {
-    sim::Pose pose;
-    double speed;
-    int step;     ///< Periods from now.
-    double arc;   ///< Path arc length of the pose.
-    double g;
-    int first;    ///< Index of the first move (action*steering) from the root, -1 at the root.
-  };
+  const Search search(veh, period, *obs.path, moving_discs(obs, params_.range, params_.safety_margin), params_,
+                      grid_);
   const int ns = params_.steering_samples;
   const std::vector<double> steers = steering_samples(veh.max_steer, ns);
   const int horizon_steps = std::max(1, static_cast<int>(std::lround(params_.horizon / period)));
-  const auto h = [&](const Node& n) {
-    const double to_goal = (veh.goal - n.pose.position).norm();
-    return std::min(std::max(0.0, path.length() - n.arc), to_goal) / veh.max_speed;
-  };
-  const auto collides = [&](const sim::Pose& pose, double t) {
-    if (!grid_.footprint_free(pose, params_.static_margin)) return true;
-    const models::VehicleAgent va = sim::vehicle_agent(veh, pose);
-    for (const auto& p : peds) {
-      if (models::distance_to_footprint(va, p.p + t * p.v) < p.r) return true;
-    }
-    return false;
-  };
 
   std::vector<Node> nodes;
   nodes.push_back({obs.vehicle, obs.speed, 0, obs.path_arc, 0.0, -1});
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  open.emplace(h(nodes[0]), 0);
+  open.emplace(search.heuristic(nodes[0]), 0);
   std::unordered_set<long long> closed;
-  const auto key = [&](const Node& n) {
-    const long long q = static_cast<long long>(std::floor(n.pose.position.x() / params_.cell)) & 0xffff;
-    const long long r = static_cast<long long>(std::floor(n.pose.position.y() / params_.cell)) & 0xffff;
-    double hd = std::fmod(n.pose.heading, 2 * M_PI);
-    if (hd < 0) hd += 2 * M_PI;
-    const long long b = static_cast<long long>(hd / (2 * M_PI) * params_.heading_bins) & 0xff;
-    const long long v = static_cast<long long>(std::lround(n.speed / (veh.acceleration * period))) & 0xff;
-    return (((((q << 16) | r) << 8) | b) << 8 | v) << 8 | (n.step & 0xff);
-  };
   int best = -1;
-  double best_f = std::numeric_limits<double>::infinity();
-  const sim::SpeedAction actions[3] = {sim::SpeedAction::kAccelerate, sim::SpeedAction::kMaintain,
-                                       sim::SpeedAction::kDecelerate};
   while (!open.empty() && stats_.nodes < params_.max_expansions) {
     const auto [f, idx] = open.top();
     open.pop();
     const Node n = nodes[static_cast<std::size_t>(idx)];
-    if (!closed.insert(key(n)).second && idx != 0) continue;
+    if (!closed.insert(search.key(n)).second && idx != 0) continue;
     ++stats_.nodes;
     stats_.depth = std::max(stats_.depth, n.step);
     const bool at_goal = (veh.goal - n.pose.position).norm() <= veh.goal_tolerance;
     if (n.step >= horizon_steps || at_goal) {
-      if (idx != 0 && f < best_f) {
-        best_f = f;
-        best = idx;
-      }
+      if (idx != 0) best = idx;
       break;  // A* order: the first terminal node popped is the cheapest.
     }
     for (int a = 0; a < 3; ++a) {
-      const double dv = static_cast<int>(actions[a]) * veh.acceleration * period;
-      const double v = std::clamp(n.speed + dv, 0.0, veh.max_speed);
       for (int k = 0; k < ns; ++k) {
-        const double steer = steers[static_cast<std::size_t>(k)];
-        sim::Pose p = n.pose;
-        bool hit = false;
-        for (int c = 1; c <= params_.checks && !hit; ++c) {
-          const double t = period * c / params_.checks;
-          p = sim::step_pose(veh, n.pose, v, steer, t);
-          hit = collides(p, n.step * period + t);
-        }
-        if (hit) continue;
-        Node m;
-        m.pose = p;
-        m.speed = v;
-        m.step = n.step + 1;
-        m.arc = path.project(p.position, n.arc, 2.0);
-        const double offset = (path.point_at(m.arc) - p.position).norm();
-        m.g = n.g + period * (1.0 + params_.steer_penalty * std::fabs(steer) / veh.max_steer +
-                              params_.lateral_penalty * offset) +
-              (actions[a] != sim::SpeedAction::kMaintain && v != n.speed ? params_.speed_change_penalty : 0.0);
-        m.first = n.first >= 0 ? n.first : a * ns + k;
-        nodes.push_back(m);
-        open.emplace(m.g + h(m), static_cast<int>(nodes.size() - 1));
+        const auto m = search.successor(n, a, steers[static_cast<std::size_t>(k)], a * ns + k);
+        if (!m) continue;
+        nodes.push_back(*m);
+        open.emplace(m->g + search.heuristic(*m), static_cast<int>(nodes.size() - 1));
       }
     }
   }
@@ -150,7 +176,7 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
     return cmd;
   }
   const int first = nodes[static_cast<std::size_t>(best)].first;
-  cmd.action = actions[first / ns];
+  cmd.action = kActions[first / ns];
   cmd.steering = steers[static_cast<std::size_t>(first % ns)];
   return cmd;
 }
