@@ -174,6 +174,106 @@ nlohmann::json summarize_windows(const std::vector<std::vector<Outcome>>& outcom
   return out;
 }
 
+/// Const-Vel: the last displacement, repeated.
+std::vector<Vec2> extrapolate_const_vel(const Vec2& p0, const Vec2& last, std::size_t H) {
+  std::vector<Vec2> pred(H);
+  for (std::size_t j = 0; j < H; ++j) pred[j] = p0 + static_cast<double>(j + 1) * last;
+  return pred;
+}
+
+/// Pref-Vel: straight to the track's end at the last displacement's length per step.
+std::vector<Vec2> extrapolate_pref_vel(const Vec2& p0, const Vec2& last, const Vec2& goal, std::size_t H) {
+  std::vector<Vec2> pred(H);
+  const double step = last.norm();
+  Vec2 p = p0;
+  for (std::size_t j = 0; j < H; ++j) {
+    const Vec2 g = goal - p;
+    const double d = g.norm();
+    p = d <= step ? goal : Vec2(p + step * g / d);
+    pred[j] = p;
+  }
+  return pred;
+}
+
+/// The clip's parked vehicles at frame f0, as rectangles (obstacles to the crowd models).
+std::vector<models::Polygon> parked_vehicles(const Clip& clip, long long f0) {
+  std::vector<models::Polygon> parked;
+  for (const auto& v : clip.vehicles) {
+    if (!v.parked) continue;
+    const long long r = vehicle_row_at_or_before(v, f0);
+    if (r < 0) continue;
+    const auto va = vehicle_at(clip, v, static_cast<std::size_t>(r));
+    const Vec2 ax(std::cos(va.heading), std::sin(va.heading)), sd(-ax.y(), ax.x());
+    const double hl = 0.5 * va.length, hw = 0.5 * va.width;
+    parked.push_back({va.position - hl * ax - hw * sd, va.position + hl * ax - hw * sd,
+                      va.position + hl * ax + hw * sd, va.position - hl * ax + hw * sd});
+  }
+  return parked;
+}
+
+/// The moving vehicles present at frame `frame`, each at its last row up to it.
+void moving_vehicles(const Clip& clip, long long frame, std::vector<models::VehicleAgent>& out) {
+  out.clear();
+  for (const auto& v : clip.vehicles) {
+    if (v.parked) continue;
+    if (frame < v.frames.front() || frame > v.frames.back()) continue;
+    const long long r = vehicle_row_at_or_before(v, frame);
+    if (r >= 0) out.push_back(vehicle_at(clip, v, static_cast<std::size_t>(r)));
+  }
+}
+
+/// Per-thread memory of simulate().
+struct Scratch {
+  models::ModelWorkspace ws;
+  std::vector<models::Agent> agents;
+  std::vector<Vec2> goals;
+  std::vector<double> pref;
+  std::vector<models::VehicleAgent> vehicles;
+};
+
+/// A crowd model's prediction of the window's person: everyone present at the start frame walks
+/// to their track's end for H steps, among the clip's vehicles (parked ones as obstacles).
+std::vector<Vec2> simulate(const models::MotionModel& model, const Clip& clip, const Window& w,
+                           const std::vector<Sample>& s, const PredictParams& params, Scratch& x) {
+  const Track& tr = clip.pedestrians[w.track];
+  const std::size_t H = static_cast<std::size_t>(clip.future);
+  const double dt = clip.sample_dt;
+  const Vec2 last = tr.position[s[w.k].row] - tr.position[s[w.k - 1].row];
+  const long long f0 = s[w.k].frame;
+  x.agents.clear();
+  x.goals.clear();
+  x.pref.clear();
+  std::size_t target = 0;
+  for (std::size_t o = 0; o < clip.pedestrians.size(); ++o) {
+    const Track& other = clip.pedestrians[o];
+    const long long r = o == w.track ? static_cast<long long>(s[w.k].row) : row_at(other, f0);
+    if (r < 0) continue;
+    if (o == w.track) target = x.agents.size();
+    models::Agent a;
+    a.position = other.position[static_cast<std::size_t>(r)];
+    a.velocity = o == w.track && !tr.has_velocity ? Vec2(last / dt)
+                                                  : velocity_at(other, static_cast<std::size_t>(r), clip.sample_step, dt);
+    a.radius = params.radius;
+    const double speed = a.velocity.norm();
+    a.max_speed = std::max(params.min_max_speed, params.max_speed_factor * speed);
+    x.agents.push_back(a);
+    x.goals.push_back(other.position.back());
+    x.pref.push_back(speed);
+  }
+  const std::vector<models::Polygon> parked = parked_vehicles(clip, f0);
+  const models::ObstacleSet obstacles(parked);
+  std::vector<Vec2> pred(H);
+  for (std::size_t j = 0; j < H; ++j) {
+    moving_vehicles(clip, f0 + static_cast<long long>(j) * clip.sample_step, x.vehicles);
+    for (std::size_t a = 0; a < x.agents.size(); ++a) {
+      x.agents[a].pref_velocity = models::preferred_velocity_toward(x.agents[a].position, x.goals[a], x.pref[a], dt);
+    }
+    models::step_crowd(model, x.agents, parked.empty() ? nullptr : &obstacles, x.vehicles, dt, x.ws);
+    pred[j] = x.agents[target].position;
+  }
+  return pred;
+}
+
 }  // namespace
 
 nlohmann::json evaluate_dataset(const Dataset& data, const PredictParams& params) {
@@ -198,11 +298,7 @@ nlohmann::json evaluate_dataset(const Dataset& data, const PredictParams& params
 
 #pragma omp parallel num_threads(threads)
   {
-    models::ModelWorkspace ws;
-    std::vector<models::Agent> agents;
-    std::vector<Vec2> goals;
-    std::vector<double> pref;
-    std::vector<models::VehicleAgent> vehicles;
+    Scratch scratch;
 #pragma omp for schedule(dynamic, 16)
     for (std::size_t wi = 0; wi < windows.size(); ++wi) {
       const Window& w = windows[wi];
@@ -210,77 +306,15 @@ nlohmann::json evaluate_dataset(const Dataset& data, const PredictParams& params
       const Track& tr = clip.pedestrians[w.track];
       const auto& s = samples[w.clip][w.track];
       const std::size_t H = static_cast<std::size_t>(clip.future);
-      const double dt = clip.sample_dt;
       const Vec2 p0 = tr.position[s[w.k].row];
       const Vec2 last = p0 - tr.position[s[w.k - 1].row];
-      const Vec2 goal = tr.position.back();
       std::vector<Vec2> truth(H);
       for (std::size_t j = 0; j < H; ++j) truth[j] = tr.position[s[w.k + 1 + j].row];
       for (std::size_t m = 0; m < nm; ++m) {
-        std::vector<Vec2> pred(H);
         const std::string& name = params.models[m];
-        if (name == "const-vel") {
-          for (std::size_t j = 0; j < H; ++j) pred[j] = p0 + static_cast<double>(j + 1) * last;
-        } else if (name == "pref-vel") {
-          const double step = last.norm();
-          Vec2 p = p0;
-          for (std::size_t j = 0; j < H; ++j) {
-            const Vec2 g = goal - p;
-            const double d = g.norm();
-            p = d <= step ? goal : Vec2(p + step * g / d);
-            pred[j] = p;
-          }
-        } else {
-          // Everyone present at the start frame.
-          const long long f0 = s[w.k].frame;
-          agents.clear();
-          goals.clear();
-          pref.clear();
-          std::size_t target = 0;
-          for (std::size_t o = 0; o < clip.pedestrians.size(); ++o) {
-            const Track& other = clip.pedestrians[o];
-            const long long r = o == w.track ? static_cast<long long>(s[w.k].row) : row_at(other, f0);
-            if (r < 0) continue;
-            if (o == w.track) target = agents.size();
-            models::Agent a;
-            a.position = other.position[static_cast<std::size_t>(r)];
-            a.velocity = o == w.track && !tr.has_velocity ? Vec2(last / dt)
-                                                          : velocity_at(other, static_cast<std::size_t>(r), clip.sample_step, dt);
-            a.radius = params.radius;
-            const double speed = a.velocity.norm();
-            a.max_speed = std::max(params.min_max_speed, params.max_speed_factor * speed);
-            agents.push_back(a);
-            goals.push_back(other.position.back());
-            pref.push_back(speed);
-          }
-          std::vector<models::Polygon> parked;
-          for (const auto& v : clip.vehicles) {
-            if (!v.parked) continue;
-            const long long r = vehicle_row_at_or_before(v, f0);
-            if (r < 0) continue;
-            const auto va = vehicle_at(clip, v, static_cast<std::size_t>(r));
-            const Vec2 ax(std::cos(va.heading), std::sin(va.heading)), sd(-ax.y(), ax.x());
-            const double hl = 0.5 * va.length, hw = 0.5 * va.width;
-            parked.push_back({va.position - hl * ax - hw * sd, va.position + hl * ax - hw * sd,
-                              va.position + hl * ax + hw * sd, va.position - hl * ax + hw * sd});
-          }
-          const models::ObstacleSet obstacles(parked);
-          for (std::size_t j = 0; j < H; ++j) {
-            vehicles.clear();
-            for (const auto& v : clip.vehicles) {
-              if (v.parked) continue;
-              const long long fr = f0 + static_cast<long long>(j) * clip.sample_step;
-              if (fr < v.frames.front() || fr > v.frames.back()) continue;
-              const long long r = vehicle_row_at_or_before(v, fr);
-              if (r >= 0) vehicles.push_back(vehicle_at(clip, v, static_cast<std::size_t>(r)));
-            }
-            for (std::size_t a = 0; a < agents.size(); ++a) {
-              agents[a].pref_velocity = models::preferred_velocity_toward(agents[a].position, goals[a], pref[a], dt);
-            }
-            models::step_crowd(*sims[m], agents, parked.empty() ? nullptr : &obstacles, vehicles, dt, ws);
-            pred[j] = agents[target].position;
-          }
-        }
+        const std::vector<Vec2> pred = name == "const-vel"  ? extrapolate_const_vel(p0, last, H)
+                                       : name == "pref-vel" ? extrapolate_pref_vel(p0, last, tr.position.back(), H)
+                                                            : simulate(*sims[m], clip, w, s, params, scratch);
         double sum = 0.0;
         for (std::size_t j = 0; j < H; ++j) sum += (pred[j] - truth[j]).norm();
         outcome[m][wi] = {sum / static_cast<double>(H), (pred[H - 1] - truth[H - 1]).norm()};
