@@ -140,9 +140,7 @@ int nearest_exit(const std::vector<Vec2>& exits, const Vec2& p) {
   return best;
 }
 
-}  // namespace
-
-nlohmann::json import_scenario(const ImportConfig& c) {
+void check_config(const ImportConfig& c) {
   if (c.crowd != "replay" && c.crowd != "reactive") {
     throw InputError("--crowd " + c.crowd + ": unknown crowd (replay | reactive)");
   }
@@ -154,15 +152,18 @@ nlohmann::json import_scenario(const ImportConfig& c) {
   }
   std::error_code ec;
   if (!fs::is_regular_file(c.data, ec)) throw InputError("--data " + c.data + ": no such file");
+}
+
+Clip read_clip(const ImportConfig& c) {
   std::string lower = c.data;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  const Clip clip = c.format == "vci"      ? read_vci(c.data, lower.find("dut") != std::string::npos)
-                    : c.format == "obsmat" ? read_obsmat(c.data)
-                                           : read_ethucy(c.data);
-  const VehicleTrack& ego = choose_vehicle(clip, c);
-  const Clock clock = clip_clock(clip);
+  return c.format == "vci"      ? read_vci(c.data, lower.find("dut") != std::string::npos)
+         : c.format == "obsmat" ? read_obsmat(c.data)
+                                : read_ethucy(c.data);
+}
 
-  // The window: within the chosen vehicle's track.
+/// The time window [t0, t1] (s on the clip's clock): --start and --duration within the vehicle's track.
+std::pair<double, double> time_window(const ImportConfig& c, const Clock& clock, const VehicleTrack& ego) {
   const double v_first = clock.at(ego.frames.front()), v_last = clock.at(ego.frames.back());
   const double t0 = c.start.value_or(v_first);
   if (!std::isfinite(t0) || t0 < v_first || t0 >= v_last) {
@@ -179,40 +180,52 @@ nlohmann::json import_scenario(const ImportConfig& c) {
                      " is recorded only to " + format_double(v_last) + " s, " + format_double(v_last - t0) +
                      " s after --start");
   }
+  return {t0, t1};
+}
 
-  // Our vehicle's recorded drive in the window: its rows, with exact poses at both ends.
-  std::vector<Pose> drive = {vehicle_at(clip, clock, ego, t0)};
-  std::vector<double> drive_t = {0.0};
+/// Our vehicle's recorded drive in the window: its rows, with exact poses at both ends.
+struct Drive {
+  std::vector<Pose> poses;
+  std::vector<double> t;  ///< s since the window's start.
+  double human_time = 0.0;  ///< s: when the human came within kGoalTolerance of the end.
+  double top_speed = 0.0;   ///< m/s.
+  double length = 0.0;      ///< m.
+  const Vec2& goal() const { return poses.back().position; }
+};
+
+Drive recorded_drive(const Clip& clip, const Clock& clock, const VehicleTrack& ego, double t0, double t1) {
+  Drive d;
+  d.poses = {vehicle_at(clip, clock, ego, t0)};
+  d.t = {0.0};
   for (std::size_t r = 0; r < ego.frames.size(); ++r) {
     const double t = clock.at(ego.frames[r]);
     if (t > t0 + 1e-9 && t < t1 - 1e-9) {
-      drive.push_back(vehicle_row(clip, ego, r));
-      drive_t.push_back(t - t0);
+      d.poses.push_back(vehicle_row(clip, ego, r));
+      d.t.push_back(t - t0);
     }
   }
-  drive.push_back(vehicle_at(clip, clock, ego, t1));
-  drive_t.push_back(t1 - t0);
-  const Vec2 goal = drive.back().position;
-  double top_speed = 0.0, human_time = t1 - t0;
-  for (std::size_t i = 0; i < drive.size(); ++i) top_speed = std::max(top_speed, std::fabs(drive[i].speed));
-  for (std::size_t i = 0; i < drive.size(); ++i) {
-    if ((drive[i].position - goal).norm() <= kGoalTolerance) {
-      human_time = std::max(drive_t[i], kPlannerPeriod);
+  d.poses.push_back(vehicle_at(clip, clock, ego, t1));
+  d.t.push_back(t1 - t0);
+  d.human_time = t1 - t0;
+  for (const auto& p : d.poses) d.top_speed = std::max(d.top_speed, std::fabs(p.speed));
+  for (std::size_t i = 0; i < d.poses.size(); ++i) {
+    if ((d.poses[i].position - d.goal()).norm() <= kGoalTolerance) {
+      d.human_time = std::max(d.t[i], kPlannerPeriod);
       break;
     }
   }
-  const double max_speed = std::clamp(std::ceil(top_speed * 10.0) / 10.0, 0.5, 10.0);
-  const std::vector<Vec2> waypoints = fit_path(drive);
-  double drive_length = 0.0;  // m: the recorded drive, for const-speed's default (its mean speed)
-  for (std::size_t i = 1; i < drive.size(); ++i) drive_length += (drive[i].position - drive[i - 1].position).norm();
+  for (std::size_t i = 1; i < d.poses.size(); ++i) d.length += (d.poses[i].position - d.poses[i - 1].position).norm();
+  return d;
+}
 
-  // Bounds around everything recorded from the window's start on.
-  Vec2 lo = drive.front().position, hi = lo;
+/// Bounds around everything recorded from the window's start on, with kBoundsMargin.
+std::pair<Vec2, Vec2> bounds_around(const Clip& clip, const Clock& clock, const Drive& drive, double t0) {
+  Vec2 lo = drive.poses.front().position, hi = lo;
   const auto grow = [&](const Vec2& p) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   };
-  for (const auto& p : drive) grow(p.position);
+  for (const auto& p : drive.poses) grow(p.position);
   for (const auto& t : clip.pedestrians) {
     for (std::size_t r = 0; r < t.frames.size(); ++r) {
       if (clock.at(t.frames[r]) >= t0) grow(t.position[r]);
@@ -221,31 +234,36 @@ nlohmann::json import_scenario(const ImportConfig& c) {
   for (const auto& v : clip.vehicles) {
     for (const auto& p : v.position) grow(p);
   }
-  lo -= Vec2(kBoundsMargin, kBoundsMargin);
-  hi += Vec2(kBoundsMargin, kBoundsMargin);
+  return {lo - Vec2(kBoundsMargin, kBoundsMargin), hi + Vec2(kBoundsMargin, kBoundsMargin)};
+}
 
-  // Other vehicles: parked ones are obstacles unless they overlap our recorded drive (tracking
-  // noise: the driver did not drive through them); moving ones replay their tracks.
-  nlohmann::json obstacles = nlohmann::json::array();
-  nlohmann::json others = nlohmann::json::array();
+/// The other vehicles: parked ones are obstacles unless they overlap our recorded drive (tracking
+/// noise: the driver did not drive through them); moving ones replay their tracks.
+struct OtherVehicles {
+  std::vector<models::Polygon> obstacles;
+  nlohmann::json moving = nlohmann::json::array();
   int dropped_parked = 0;
+};
+
+OtherVehicles other_vehicles(const Clip& clip, const Clock& clock, const VehicleTrack& ego, const Drive& drive,
+                             double t0) {
+  OtherVehicles out;
   for (const auto& v : clip.vehicles) {
     if (v.id == ego.id) continue;
     if (v.parked) {
       const Pose p = vehicle_row(clip, v, v.frames.size() / 2);
       const auto f = footprint(p.position, p.heading, clip.vehicle_length, clip.vehicle_width);
       bool overlaps = false;
-      for (const auto& d : drive) {
+      for (const auto& d : drive.poses) {
         overlaps = overlaps || models::footprints_overlap(
                                    f, footprint(d.position, d.heading, clip.vehicle_length, clip.vehicle_width));
       }
       if (overlaps) {
-        ++dropped_parked;
+        ++out.dropped_parked;
         continue;
       }
       const Vec2 ax = f.axis * f.half_length, sd = models::perp(f.axis) * f.half_width;
-      obstacles.push_back({point(p.position - ax - sd), point(p.position + ax - sd), point(p.position + ax + sd),
-                           point(p.position - ax + sd)});
+      out.obstacles.push_back({p.position - ax - sd, p.position + ax - sd, p.position + ax + sd, p.position - ax + sd});
       continue;
     }
     nlohmann::json track = nlohmann::json::array();
@@ -256,48 +274,50 @@ nlohmann::json import_scenario(const ImportConfig& c) {
       track.push_back({t - t0, p.position.x(), p.position.y(), p.heading, p.speed});
     }
     if (track.size() < 2) continue;
-    others.push_back({{"id", v.id}, {"length", clip.vehicle_length}, {"width", clip.vehicle_width}, {"track", track}});
+    out.moving.push_back({{"id", v.id}, {"length", clip.vehicle_length}, {"width", clip.vehicle_width}, {"track", track}});
   }
+  return out;
+}
 
-  // People recorded from the window's start on, with at least two rows. Exits: their end points
-  // clustered; the POMDP's belief ranges over these, never over a person's own end point.
-  struct Person {
-    const Track* track;
-    std::vector<std::size_t> rows;
-  };
-  std::vector<Person> people;
+/// A person recorded from the window's start on: the track and its rows in the window.
+struct Person {
+  const Track* track;
+  std::vector<std::size_t> rows;
+};
+
+/// People with at least two rows in the window whose first position is clear of the obstacles
+/// and (for those there from the start) of the vehicle's start footprint; and how many were not.
+std::pair<std::vector<Person>, int> people_in_window(const Clip& clip, const Clock& clock, double t0,
+                                                    const std::vector<models::Polygon>& obstacles,
+                                                    const models::Footprint& start) {
+  std::vector<Person> kept;
+  int dropped = 0;
   for (const auto& t : clip.pedestrians) {
     Person p{&t, {}};
     for (std::size_t r = 0; r < t.frames.size(); ++r) {
       if (clock.at(t.frames[r]) >= t0 - 1e-9) p.rows.push_back(r);
     }
-    if (p.rows.size() >= 2) people.push_back(std::move(p));
-  }
-  const auto start_footprint =
-      footprint(drive.front().position, drive.front().heading, clip.vehicle_length, clip.vehicle_width);
-  std::vector<models::Polygon> obstacle_polygons;
-  for (const auto& o : obstacles) {
-    models::Polygon poly;
-    for (const auto& q : o) poly.emplace_back(q[0].get<double>(), q[1].get<double>());
-    obstacle_polygons.push_back(poly);
-  }
-  int dropped_people = 0;
-  std::vector<Person> kept;
-  for (auto& p : people) {
-    const Vec2 first = p.track->position[p.rows.front()];
-    const bool at_start = clock.at(p.track->frames[p.rows.front()]) - t0 <= 1e-9;
-    const bool blocked = sim::inside_any_obstacle(obstacle_polygons, first) ||
-                         sim::distance_to_obstacles(obstacle_polygons, first) < kPedestrianRadius ||
-                         (at_start && start_footprint.distance(first) < kPedestrianRadius);
+    if (p.rows.size() < 2) continue;
+    const Vec2 first = t.position[p.rows.front()];
+    const bool at_start = clock.at(t.frames[p.rows.front()]) - t0 <= 1e-9;
+    const bool blocked = sim::inside_any_obstacle(obstacles, first) ||
+                         sim::distance_to_obstacles(obstacles, first) < kPedestrianRadius ||
+                         (at_start && start.distance(first) < kPedestrianRadius);
     if (blocked) {
-      ++dropped_people;
+      ++dropped;
     } else {
       kept.push_back(std::move(p));
     }
   }
+  return {std::move(kept), dropped};
+}
+
+/// The exits: the people's end points clustered within kExitClusterRadius (running means), less
+/// those inside a parked vehicle. The POMDP's belief ranges over these, never a person's own end.
+std::vector<Vec2> exits_of(const std::vector<Person>& people, const std::vector<models::Polygon>& obstacles) {
   std::vector<Vec2> exits;
   std::vector<int> members;
-  for (const auto& p : kept) {
+  for (const auto& p : people) {
     const Vec2 end = p.track->position[p.rows.back()];
     std::size_t k = 0;
     while (k < exits.size() && (exits[k] - end).norm() > kExitClusterRadius) ++k;
@@ -309,50 +329,83 @@ nlohmann::json import_scenario(const ImportConfig& c) {
       exits[k] += (end - exits[k]) / members[k];
     }
   }
-  // An exit inside a parked vehicle (ends averaged around it) cannot be a goal.
-  std::erase_if(exits, [&](const Vec2& g) { return sim::inside_any_obstacle(obstacle_polygons, g); });
+  std::erase_if(exits, [&](const Vec2& g) { return sim::inside_any_obstacle(obstacles, g); });
+  return exits;
+}
+
+/// A replayed person: the recorded track from the window's start.
+nlohmann::json replayed_person(const Person& p, const Clock& clock, double t0) {
+  const Track& t = *p.track;
+  nlohmann::json ped;
+  nlohmann::json track = nlohmann::json::array();
+  for (const std::size_t r : p.rows) track.push_back({clock.at(t.frames[r]) - t0, t.position[r].x(), t.position[r].y()});
+  ped["track"] = std::move(track);
+  return ped;
+}
+
+/// A reactive person: the recorded first state and end, the median recorded speed as preferred.
+nlohmann::json reactive_person(const Person& p, const Clock& clock, double t0) {
+  const Track& t = *p.track;
+  std::vector<double> speeds;
+  for (std::size_t k = 1; k < p.rows.size(); ++k) {
+    const std::size_t a = p.rows[k - 1], b = p.rows[k];
+    speeds.push_back((t.position[b] - t.position[a]).norm() / (clock.at(t.frames[b]) - clock.at(t.frames[a])));
+  }
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2), speeds.end());
+  const double pref = std::min(speeds[speeds.size() / 2], 2.5);
+  const double vmax = std::max(1.5, 1.25 * pref);
+  const std::size_t r0 = p.rows.front();
+  Vec2 v0 = t.has_velocity ? t.velocity[r0] : Vec2((t.position[p.rows[1]] - t.position[r0]) * clock.fps /
+                                                   static_cast<double>(t.frames[p.rows[1]] - t.frames[r0]));
+  // Within max_speed after rounding too (the scenario reader checks |v| <= max_speed).
+  if (v0.norm() > vmax) v0 *= vmax * (1.0 - 1e-9) / v0.norm();
+  nlohmann::json ped;
+  ped["position"] = point(t.position[r0]);
+  ped["velocity"] = point(v0);
+  ped["appear_s"] = std::max(0.0, clock.at(t.frames[r0]) - t0);
+  ped["goal"] = point(t.position[p.rows.back()]);
+  ped["pref_speed"] = pref;
+  ped["max_speed"] = vmax;
+  return ped;
+}
+
+}  // namespace
+
+nlohmann::json import_scenario(const ImportConfig& c) {
+  check_config(c);
+  const Clip clip = read_clip(c);
+  const VehicleTrack& ego = choose_vehicle(clip, c);
+  const Clock clock = clip_clock(clip);
+  const auto [t0, t1] = time_window(c, clock, ego);
+  const Drive drive = recorded_drive(clip, clock, ego, t0, t1);
+  const double max_speed = std::clamp(std::ceil(drive.top_speed * 10.0) / 10.0, 0.5, 10.0);
+  const std::vector<Vec2> waypoints = fit_path(drive.poses);
+  const auto [lo, hi] = bounds_around(clip, clock, drive, t0);
+  const OtherVehicles others = other_vehicles(clip, clock, ego, drive, t0);
+  const auto start_footprint =
+      footprint(drive.poses.front().position, drive.poses.front().heading, clip.vehicle_length, clip.vehicle_width);
+  const auto [people, dropped_people] = people_in_window(clip, clock, t0, others.obstacles, start_footprint);
+  const std::vector<Vec2> exits = exits_of(people, others.obstacles);
+
   nlohmann::json goals = nlohmann::json::array();
   for (const auto& e : exits) goals.push_back(point(e));
-
   nlohmann::json pedestrians = nlohmann::json::array();
-  for (const auto& p : kept) {
-    const Track& t = *p.track;
-    nlohmann::json ped;
-    const Vec2 end = t.position[p.rows.back()];
-    if (c.crowd == "replay") {
-      nlohmann::json track = nlohmann::json::array();
-      for (const std::size_t r : p.rows) track.push_back({clock.at(t.frames[r]) - t0, t.position[r].x(), t.position[r].y()});
-      ped["track"] = std::move(track);
-      ped["intention"] = goals.empty() ? nlohmann::json("stop") : nlohmann::json(nearest_exit(exits, end));
-      ped["radius"] = kPedestrianRadius;
-    } else {
-      std::vector<double> speeds;
-      for (std::size_t k = 1; k < p.rows.size(); ++k) {
-        const std::size_t a = p.rows[k - 1], b = p.rows[k];
-        speeds.push_back((t.position[b] - t.position[a]).norm() / (clock.at(t.frames[b]) - clock.at(t.frames[a])));
-      }
-      std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2), speeds.end());
-      const double pref = std::min(speeds[speeds.size() / 2], 2.5);
-      const double vmax = std::max(1.5, 1.25 * pref);
-      const std::size_t r0 = p.rows.front();
-      Vec2 v0 = t.has_velocity ? t.velocity[r0] : Vec2((t.position[p.rows[1]] - t.position[r0]) * clock.fps /
-                                                       static_cast<double>(t.frames[p.rows[1]] - t.frames[r0]));
-      // Within max_speed after rounding too (the scenario reader checks |v| <= max_speed).
-      if (v0.norm() > vmax) v0 *= vmax * (1.0 - 1e-9) / v0.norm();
-      ped["position"] = point(t.position[r0]);
-      ped["velocity"] = point(v0);
-      ped["appear_s"] = std::max(0.0, clock.at(t.frames[r0]) - t0);
-      ped["goal"] = point(end);
-      ped["intention"] = goals.empty() ? nlohmann::json("stop") : nlohmann::json(nearest_exit(exits, end));
-      ped["pref_speed"] = pref;
-      ped["max_speed"] = vmax;
-      ped["radius"] = kPedestrianRadius;
-    }
+  for (const auto& p : people) {
+    nlohmann::json ped = c.crowd == "replay" ? replayed_person(p, clock, t0) : reactive_person(p, clock, t0);
+    const Vec2 end = p.track->position[p.rows.back()];
+    ped["intention"] = goals.empty() ? nlohmann::json("stop") : nlohmann::json(nearest_exit(exits, end));
+    ped["radius"] = kPedestrianRadius;
     pedestrians.push_back(std::move(ped));
   }
   if (pedestrians.empty()) {
     throw InputError(c.data + ": no pedestrian is recorded for two or more rows from --start " + format_double(t0) +
                      " s on (clear of the vehicle's start and of parked vehicles)");
+  }
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const auto& poly : others.obstacles) {
+    nlohmann::json o = nlohmann::json::array();
+    for (const auto& q : poly) o.push_back(point(q));
+    obstacles.push_back(std::move(o));
   }
 
   const std::string stem = fs::path(c.data).filename().string();
@@ -365,12 +418,14 @@ nlohmann::json import_scenario(const ImportConfig& c) {
                            {"crowd", c.crowd},
                            {"people", pedestrians.size()},
                            {"dropped_people", dropped_people},
-                           {"dropped_parked_vehicles", dropped_parked}};
+                           {"dropped_parked_vehicles", others.dropped_parked}};
   if (c.crowd == "reactive") source["model"] = c.model;
   nlohmann::json vehicle_track = nlohmann::json::array();
-  for (std::size_t i = 0; i < drive.size(); ++i) {
-    vehicle_track.push_back({drive_t[i], drive[i].position.x(), drive[i].position.y(), drive[i].heading, drive[i].speed});
+  for (std::size_t i = 0; i < drive.poses.size(); ++i) {
+    const Pose& d = drive.poses[i];
+    vehicle_track.push_back({drive.t[i], d.position.x(), d.position.y(), d.heading, d.speed});
   }
+  const Pose& start = drive.poses.front();
   nlohmann::json s;
   s["name"] = c.name.empty() ? clip_name + "_v" + std::to_string(ego.id) + "_" + c.crowd : c.name;
   s["description"] = "Imported from " + stem + ": vehicle " + std::to_string(ego.id) + ", " + format_double(t0) +
@@ -381,23 +436,23 @@ nlohmann::json import_scenario(const ImportConfig& c) {
   s["vehicle"] = {{"length", clip.vehicle_length},
                   {"width", clip.vehicle_width},
                   {"wheelbase", 0.6 * clip.vehicle_length},
-                  {"start", {{"position", point(drive.front().position)}, {"heading", std::remainder(drive.front().heading, 2.0 * M_PI)}}},
-                  {"start_speed", std::clamp(drive.front().speed, 0.0, max_speed)},
-                  {"goal", point(goal)},
+                  {"start", {{"position", point(start.position)}, {"heading", std::remainder(start.heading, 2.0 * M_PI)}}},
+                  {"start_speed", std::clamp(start.speed, 0.0, max_speed)},
+                  {"goal", point(drive.goal())},
                   {"goal_tolerance", kGoalTolerance},
                   {"max_speed", max_speed},
-                  {"default_speed", std::clamp(drive_length / (t1 - t0), 0.1, max_speed)}};
+                  {"default_speed", std::clamp(drive.length / (t1 - t0), 0.1, max_speed)}};
   s["path"] = {{"waypoints", nlohmann::json::array()}};
   for (const auto& w : waypoints) s["path"]["waypoints"].push_back(point(w));
   s["crowd"] = {{"model", c.crowd == "reactive" ? c.model : "porca"},
                 {"pedestrians", pedestrians},
                 {"at_goal", "exit"},
                 {"noise", c.crowd == "reactive" ? 0.05 : 0.0}};
-  s["simulation"] = {{"time_limit", std::max(60.0, std::ceil(6.0 * human_time))}};
+  s["simulation"] = {{"time_limit", std::max(60.0, std::ceil(6.0 * drive.human_time))}};
   s["recording"] = {{"source", source},
-                    {"human_travel_time_s", human_time},
+                    {"human_travel_time_s", drive.human_time},
                     {"vehicle_track", vehicle_track},
-                    {"vehicles", others}};
+                    {"vehicles", others.moving}};
   // What a run would reject is rejected here, before anything is written.
   (void)sim::parse_scenario(s, c.data + " (imported)", s["name"].get<std::string>());
   return s;
