@@ -42,7 +42,7 @@ gtest_discover_tests(bench_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJEC
 add_executable(cli_tests cli/crowd_cli_test.cpp cli/run_cli_test.cpp cli/bench_cli_test.cpp
   cli/hostile_input_test.cpp
   cli/cli_test_util.cpp)
-target_link_libraries(cli_tests PRIVATE porca_sim GTest::gtest_main porca_flags)
+target_link_libraries(cli_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
 target_compile_definitions(cli_tests PRIVATE
   PORCA_BIN="$<TARGET_FILE:porca>"
   PORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

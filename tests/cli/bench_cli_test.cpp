@@ -1,13 +1,17 @@
 // porca bench / sweep / plot / check-regression through the command line.
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
+#include "sim/text_format.h"
 
 namespace porca::testing {
 namespace {
@@ -24,6 +28,12 @@ nlohmann::json deterministic(const std::string& summary_file) {
     r.erase("realtime_factor");
   }
   return s;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  for (const auto cell : split_csv_line(line)) out.emplace_back(cell);
+  return out;
 }
 
 TEST(BenchCli, WritesTrialsSummaryAndManifest) {
@@ -46,7 +56,31 @@ TEST(BenchCli, WritesTrialsSummaryAndManifest) {
     EXPECT_TRUE(m.contains(k)) << k;
   }
   EXPECT_EQ(m["status"], "complete");
-  EXPECT_NE(read_text(dir.file("b/summary.csv")).find("oncoming_crowd,reactive,3,"), std::string::npos);
+  // The CSV agrees with the JSON summary, column by column, for every row.
+  std::istringstream csv(read_text(dir.file("b/summary.csv")));
+  std::string header, line;
+  std::getline(csv, header);
+  const auto columns = split(header);
+  int rows = 0;
+  const auto summary = nlohmann::json::parse(read_text(dir.file("b/summary.json")));
+  while (std::getline(csv, line)) {
+    const auto cells = split(line);
+    ASSERT_EQ(cells.size(), columns.size()) << line;
+    const auto at = [&](const std::string& name) {
+      return cells[static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin())];
+    };
+    EXPECT_EQ(at("scenario"), "oncoming_crowd");
+    EXPECT_EQ(at("trials"), "3");
+    bool found = false;
+    for (const auto& row : summary["rows"]) {
+      if (row["planner"] != at("planner")) continue;
+      found = true;
+      EXPECT_DOUBLE_EQ(std::stod(at("success_rate")), row["success_rate"]["value"].get<double>()) << line;
+    }
+    EXPECT_TRUE(found) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
 }
 
 TEST(BenchCli, OneAndTwoThreadsGiveTheSameSummary) {

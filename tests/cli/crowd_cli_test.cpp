@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_test_util.h"
 
 namespace porca::testing {
@@ -148,10 +150,13 @@ TEST(CrowdBench, PrintsOneJsonLine) {
   const CommandResult r = run_porca("crowd-bench --model porca --n 50 --steps 5 --repeats 1");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
-  for (const char* key : {"\"ns_per_agent_step\"", "\"steps\"", "\"agents\"", "\"threads\"",
-                          "\"wall_s\""}) {
-    EXPECT_NE(r.out.find(key), std::string::npos) << key;
-  }
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["agents"], 50);
+  EXPECT_EQ(j["steps"], 5);
+  EXPECT_EQ(j["model"], "porca");
+  EXPECT_GE(j["threads"].get<int>(), 1);
+  EXPECT_GT(j["ns_per_agent_step"].get<double>(), 0.0);
+  EXPECT_GT(j["wall_s"].get<double>(), 0.0);
 }
 
 }  // namespace

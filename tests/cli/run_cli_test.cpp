@@ -1,10 +1,14 @@
 // porca run / validate / list / render through the command line.
+#include <set>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
+#include "models/model_registry.h"
+#include "planners/registry.h"
 
 namespace porca::testing {
 namespace {
@@ -58,15 +62,30 @@ TEST(RunCli, ValidateAcceptsTheShippedScenarios) {
   const auto r = run_porca("validate " + kScenarios + "stationary_crowd.json " + kScenarios +
                            "oncoming_crowd.json " + kScenarios + "plaza_150.json");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("ok"), std::string::npos);
+  EXPECT_EQ(r.out, "ok " + kScenarios + "stationary_crowd.json (20 pedestrians, 4 goals, 0 obstacles)\n" +
+                       "ok " + kScenarios + "oncoming_crowd.json (30 pedestrians, 3 goals, 0 obstacles)\n" +
+                       "ok " + kScenarios + "plaza_150.json (150 pedestrians, 7 goals, 4 obstacles)\n");
 }
 
 TEST(RunCli, ListNamesScenariosPlannersAndModels) {
   const auto r = run_porca("list");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* s : {"stationary_crowd", "oncoming_crowd", "plaza_150", "const-speed", "porca", "orca"}) {
-    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  std::istringstream lines(r.out);
+  std::set<std::string> named;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string kind, name;
+    words >> kind >> name;
+    named.insert(kind + " " + name);
   }
+  for (const char* s : {"stationary_crowd", "oncoming_crowd", "plaza_150"}) EXPECT_TRUE(named.count(std::string("scenario ") + s)) << s;
+  for (const auto& p : planners::planner_infos()) {
+    EXPECT_TRUE(named.count("planner " + p.name)) << p.name;
+    for (const auto& f : p.params) {
+      EXPECT_TRUE(named.count("--param " + p.name + "." + f.name)) << p.name << "." << f.name;
+    }
+  }
+  for (const auto m : models::motion_model_names()) EXPECT_TRUE(named.count("model " + std::string(m))) << m;
 }
 
 struct BadRun {

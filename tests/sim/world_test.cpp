@@ -246,7 +246,13 @@ TEST(World, ARecordedVehicleInTheWayIsAVehicleContactNotACollision) {
   EXPECT_EQ(r.collisions, 0);
   ASSERT_TRUE(r.human_travel_time_s);
   EXPECT_NEAR(r.to_json()["time_vs_human"].get<double>(), r.travel_time_s / 20.0, 1e-12);
-  EXPECT_NE(trace.find("\"vehicle_contacts\":[7]"), std::string::npos);
+  int contact_steps = 0;  // the trace names recorded vehicle 7 on the one step of the contact
+  for (const auto& step : json::parse(trace)["steps"]) {
+    if (step["vehicle_contacts"].empty()) continue;
+    EXPECT_EQ(step["vehicle_contacts"], json::array({7}));
+    ++contact_steps;
+  }
+  EXPECT_EQ(contact_steps, 1);
 }
 
 TEST(World, PeopleComeAndGo) {
