@@ -247,7 +247,8 @@ TEST(World, ARecordedVehicleInTheWayIsAVehicleContactNotACollision) {
   ASSERT_TRUE(r.human_travel_time_s);
   EXPECT_NEAR(r.to_json()["time_vs_human"].get<double>(), r.travel_time_s / 20.0, 1e-12);
   int contact_steps = 0;  // the trace names recorded vehicle 7 on the one step of the contact
-  for (const auto& step : json::parse(trace)["steps"]) {
+  const json parsed = json::parse(trace);
+  for (const auto& step : parsed["steps"]) {
     if (step["vehicle_contacts"].empty()) continue;
     EXPECT_EQ(step["vehicle_contacts"], json::array({7}));
     ++contact_steps;
