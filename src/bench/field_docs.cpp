@@ -62,7 +62,7 @@ std::string refresh_field_tables(const std::string& text, const std::string& fil
 
 std::vector<std::pair<std::string, std::string>> generated_docs(const std::string& source_dir) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const char* doc : {"docs/SCENARIOS.md", "docs/PLANNERS.md"}) {
+  for (const char* doc : {"docs/SCENARIOS.md", "docs/PLANNERS.md", "docs/MODELS.md"}) {
     const std::string path = source_dir + "/" + doc;
     out.emplace_back(doc, refresh_field_tables(read_text(path), path));
   }

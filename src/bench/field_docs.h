@@ -5,8 +5,8 @@
 //   ...the table...
 //   <!-- end fields -->
 //
-// and `porca docs` rewrites what stands between the marks; docs/scenario.schema.json is written
-// whole. A test fails when a committed doc differs from what the tables make.
+// and `porca docs` rewrites what stands between the marks (docs/SCENARIOS.md, docs/PLANNERS.md,
+// docs/MODELS.md); docs/scenario.schema.json is written whole. A test fails when a committed doc differs from what the tables make.
 #pragma once
 
 #include <string>

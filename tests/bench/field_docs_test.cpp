@@ -33,7 +33,7 @@ TEST(FieldDocs, TheCommittedDocsAreWhatTheTablesMake) {
 }
 
 TEST(FieldDocs, EveryTableStandsInTheDocs) {
-  const std::string docs = read("docs/SCENARIOS.md") + read("docs/PLANNERS.md");
+  const std::string docs = read("docs/SCENARIOS.md") + read("docs/PLANNERS.md") + read("docs/MODELS.md");
   for (const auto& [name, table] : bench::field_tables()) {
     EXPECT_NE(docs.find("<!-- fields: " + name + " -->\n"), std::string::npos) << name;
   }
