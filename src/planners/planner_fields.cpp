@@ -97,11 +97,7 @@ double parse_value(const sim::FieldSpec& s, const std::string& key, const std::s
   const auto fail = [&](const std::string& expected) -> InputError {
     return InputError("--param " + key + "=" + text + ": expected " + expected);
   };
-  const std::string range = std::string(s.range.lo_open ? "(" : "[") +
-                            (s.kind == sim::FieldKind::kInteger ? std::to_string(static_cast<long long>(lo)) : format_double(lo)) +
-                            ", " +
-                            (s.kind == sim::FieldKind::kInteger ? std::to_string(static_cast<long long>(hi)) : format_double(hi)) +
-                            "]";
+  const std::string range = sim::interval_text(lo, hi, s.range.lo_open, s.kind == sim::FieldKind::kInteger);
   if (s.kind == sim::FieldKind::kInteger) {
     const auto x = parse_integer(text);
     if (!x || static_cast<double>(*x) < lo || static_cast<double>(*x) > hi) throw fail("an integer in " + range);
@@ -119,9 +115,7 @@ std::string parse_choice(const sim::FieldSpec& s, const std::string& key, const 
   for (const auto& c : s.choices) {
     if (c == text) return text;
   }
-  std::string allowed;
-  for (const auto& c : s.choices) allowed += (allowed.empty() ? "" : " | ") + c;
-  throw InputError("--param " + key + "=" + text + ": expected one of " + allowed);
+  throw InputError("--param " + key + "=" + text + ": expected one of " + sim::choices_text(s.choices));
 }
 
 }  // namespace

@@ -14,11 +14,6 @@ std::string bound_text(const Bound& b, bool integer) {
   return std::isinf(b.value) ? (b.value > 0 ? "inf" : "-inf") : format_double(b.value);
 }
 
-std::string joined(const std::vector<std::string>& words, const std::string& separator) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : separator) + w;
-  return out;
-}
 
 /// A table cell: pipes would end the cell.
 std::string cell(std::string text) {
@@ -27,6 +22,16 @@ std::string cell(std::string text) {
 }
 
 }  // namespace
+
+std::string interval_text(double lo, double hi, bool lo_open, bool integer) {
+  return std::string(lo_open ? "(" : "[") + bound_text(lo, integer) + ", " + bound_text(hi, integer) + "]";
+}
+
+std::string choices_text(const std::vector<std::string>& choices) {
+  std::string out;
+  for (const auto& c : choices) out += (out.empty() ? "" : " | ") + c;
+  return out;
+}
 
 double read_number(const JsonValue& v, double lo, double hi, bool lo_open) {
   if (!lo_open) return v.number(lo, hi);
@@ -68,7 +73,7 @@ std::string FieldSpec::range_text() const {
       return out;
     }
     case FieldKind::kChoice:
-      return joined(choices, " | ");
+      return choices_text(choices);
     case FieldKind::kFlag:
       return "true | false";
     case FieldKind::kText:

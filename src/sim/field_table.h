@@ -87,6 +87,11 @@ double read_number(const JsonValue& v, double lo, double hi, bool lo_open);
 /// The default as docs show it: "1.54", "inf", "30", "true", "porca", "= vehicle.default_speed".
 std::string default_text(const FieldSpec& spec, double number, const std::string& text);
 
+/// "[lo, hi]" or "(lo, hi]" with numbers as messages write them (integers without a fraction).
+std::string interval_text(double lo, double hi, bool lo_open, bool integer);
+/// "a | b | c".
+std::string choices_text(const std::vector<std::string>& choices);
+
 /// Looks up a field outside the table a bound or default names (a scenario field for planners).
 using Resolve = std::function<double(const std::string& field)>;
 
