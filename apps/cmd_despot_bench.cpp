@@ -118,7 +118,7 @@ double RockSample::upper_bound(const State& s) const {
 
 namespace {
 
-struct BenchOptions {
+struct DespotBenchOptions {
   std::string problem = "rocksample";
   int size = 7;
   int rocks = 8;
@@ -131,7 +131,7 @@ struct BenchOptions {
   int max_steps = 150;
 };
 
-void run_bench(const BenchOptions& o) {
+void run_bench(const DespotBenchOptions& o) {
   if (o.problem != "rocksample") {
     throw InputError("--problem " + o.problem + ": unknown problem (problems: rocksample)");
   }
@@ -214,7 +214,7 @@ void run_bench(const BenchOptions& o) {
 }  // namespace
 
 void add_despot_bench_commands(CLI::App& app) {
-  auto o = std::make_shared<BenchOptions>();
+  auto o = std::make_shared<DespotBenchOptions>();
   CLI::App* b = app.add_subcommand("despot-bench", "Run our DESPOT on RockSample; print one JSON line");
   b->add_option("--problem", o->problem, "rocksample");
   b->add_option("--size", o->size, "Grid size n")->check(CLI::Range(2, 30));

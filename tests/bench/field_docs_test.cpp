@@ -18,7 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string read(const std::string& path) {
+std::string read_doc(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
@@ -28,12 +28,12 @@ std::string read(const std::string& path) {
 TEST(FieldDocs, TheCommittedDocsAreWhatTheTablesMake) {
   for (const auto& [doc, content] : bench::generated_docs(".")) {
     SCOPED_TRACE(doc);
-    EXPECT_EQ(read(doc), content) << "stale: run `porca docs` in the source tree";
+    EXPECT_EQ(read_doc(doc), content) << "stale: run `porca docs` in the source tree";
   }
 }
 
 TEST(FieldDocs, EveryTableStandsInTheDocs) {
-  const std::string docs = read("docs/SCENARIOS.md") + read("docs/PLANNERS.md") + read("docs/MODELS.md");
+  const std::string docs = read_doc("docs/SCENARIOS.md") + read_doc("docs/PLANNERS.md") + read_doc("docs/MODELS.md");
   for (const auto& [name, table] : bench::field_tables()) {
     EXPECT_NE(docs.find("<!-- fields: " + name + " -->\n"), std::string::npos) << name;
   }
@@ -54,7 +54,7 @@ TEST(FieldDocs, RefreshingReplacesWhatStandsBetweenTheMarks) {
 TEST(FieldDocs, TheSchemaAcceptsEveryShippedScenario) {
   for (const auto& f : sim::shipped_scenarios()) {
     SCOPED_TRACE(f);
-    const json j = json::parse(read(f));
+    const json j = json::parse(read_doc(f));
     ASSERT_NO_THROW(sim::parse_scenario(j, f, "x"));
     const auto errors = schema_errors(j);
     EXPECT_TRUE(errors.empty()) << errors.front();
@@ -62,7 +62,7 @@ TEST(FieldDocs, TheSchemaAcceptsEveryShippedScenario) {
 }
 
 TEST(FieldDocs, TheSchemaRejectsWhatTheReaderRejects) {
-  const json good = json::parse(read(sim::shipped_scenarios().front()));
+  const json good = json::parse(read_doc(sim::shipped_scenarios().front()));
   ASSERT_TRUE(schema_errors(good).empty());
   for (const auto& [pointer, value] : std::vector<std::pair<std::string, json>>{
            {"/vehicle/length", 25.0},

@@ -95,8 +95,8 @@ std::optional<models::Vec2> recorded(const std::vector<Row>& rows, double t) {
 
 TEST(Import, ReplayedPeopleAreWhereTheRecordingSaysAtEveryStep) {
   const ClipFiles c = standard_clip("replay");
-  const auto json = bench::import_scenario(config(c, "replay"));
-  const sim::Scenario s = sim::parse_scenario(json, "imported", "clip");
+  const auto imported = bench::import_scenario(config(c, "replay"));
+  const sim::Scenario s = sim::parse_scenario(imported, "imported", "clip");
   ASSERT_EQ(s.crowd.pedestrians.size(), 3u);
   ASSERT_TRUE(s.recording);
   const planners::ScenarioContext context(sim::compile(s));
@@ -136,8 +136,8 @@ TEST(Import, ImportedScenariosMatchTheScenarioSchema) {
 TEST(Import, AClipRunsWithEveryPlannerAndRendersTheHumanDrive) {
   const ClipFiles c = standard_clip("planners");
   for (const std::string crowd : {"replay", "reactive"}) {
-    const auto json = bench::import_scenario(config(c, crowd));
-    const sim::Scenario s = sim::parse_scenario(json, "imported", "clip");
+    const auto imported = bench::import_scenario(config(c, crowd));
+    const sim::Scenario s = sim::parse_scenario(imported, "imported", "clip");
     EXPECT_EQ(s.obstacles.size(), 1u);  // the parked vehicle
     for (const auto& name : planners::planner_names()) {
       std::string trace;

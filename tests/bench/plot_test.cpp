@@ -40,14 +40,14 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-struct TempOut {
+struct PlotOut {
   fs::path dir = fs::temp_directory_path() / ("porca_plot_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
                                                "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  ~TempOut() { fs::remove_all(dir); }
+  ~PlotOut() { fs::remove_all(dir); }
 };
 
 TEST(Plot, OneChartPerMetricWithABarPerRow) {
-  TempOut out;
+  PlotOut out;
   bench::plot_summary(summary(), out.dir.string(), "summary.json");
   for (const char* m : {"success_rate", "collision_rate", "travel_time_s", "accel_decel"}) {
     const auto svg = read(out.dir / (std::string(m) + ".svg"));
@@ -72,7 +72,7 @@ TEST(Plot, OneChartPerMetricWithABarPerRow) {
 }
 
 TEST(Plot, SummariesOfTheWrongShapeAreInputErrors) {
-  TempOut out;
+  PlotOut out;
   EXPECT_THROW(bench::plot_summary(json{{"rows", 3}}, out.dir.string(), "summary.json"), InputError);
   EXPECT_THROW(bench::plot_summary(json::array({1, 2}), out.dir.string(), "summary.json"), InputError);
   auto bad = summary();

@@ -20,11 +20,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct TempOut {
+struct SweepOut {
   fs::path dir = fs::temp_directory_path() /
                  ("porca_sweep_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  TempOut() { fs::remove_all(dir); }
-  ~TempOut() { fs::remove_all(dir); }
+  SweepOut() { fs::remove_all(dir); }
+  ~SweepOut() { fs::remove_all(dir); }
 };
 
 bench::SweepConfig small(const fs::path& out) {
@@ -41,7 +41,7 @@ bench::SweepConfig small(const fs::path& out) {
 }
 
 TEST(Sweep, OneRowPerCombinationAndPlannerWithItsAxisValues) {
-  TempOut out;
+  SweepOut out;
   const auto sweep = bench::run_sweep(small(out.dir));
   ASSERT_EQ(sweep.at("rows").size(), 2u * 2u * 2u);
   std::set<std::pair<std::string, std::string>> combos;
@@ -73,7 +73,7 @@ TEST(Sweep, OneRowPerCombinationAndPlannerWithItsAxisValues) {
 }
 
 TEST(Sweep, ResumingAFinishedSweepGivesTheSameRows) {
-  TempOut out;
+  SweepOut out;
   auto c = small(out.dir);
   const auto first = bench::run_sweep(c);
   c.resume = true;
@@ -86,7 +86,7 @@ TEST(Sweep, ResumingAFinishedSweepGivesTheSameRows) {
 }
 
 TEST(Sweep, BadAxesAreRejectedBeforeAnythingIsWritten) {
-  TempOut out;
+  SweepOut out;
   for (const auto& change : std::vector<std::function<void(bench::SweepConfig&)>>{
            [](auto& c) { c.set_axes = {"crowd.generators.0.count=2,-4"}; },
            [](auto& c) { c.set_axes = {"crowd.no_such_field=1,2"}; },

@@ -33,4 +33,7 @@ class TempDir {
 
 std::string read_text(const std::string& path);
 
+/// The shipped scenarios' directory, with a trailing slash.
+inline const std::string kScenarios = std::string(PORCA_SOURCE_DIR) + "/scenarios/";
+
 }  // namespace porca::testing

@@ -20,7 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kScenarios = std::string(PORCA_SOURCE_DIR) + "/scenarios/";
 
 json shipped(const std::string& name) { return json::parse(read_text(kScenarios + name + ".json")); }
 

@@ -13,7 +13,6 @@
 namespace porca::testing {
 namespace {
 
-const std::string kScenarios = std::string(PORCA_SOURCE_DIR) + "/scenarios/";
 
 TEST(RunCli, PrintsTheTrialFieldsAsOneJsonLine) {
   const auto r = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --planner const-speed --seed 3");
