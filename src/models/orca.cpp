@@ -14,12 +14,16 @@ namespace {
 /// m: the neighbour grid's cell. About the spacing of a walking crowd (0.1-1 people per m^2), so
 /// that a query's square meets a few cells of a few people each; any value gives the same answers.
 constexpr double kGridCell = 2.5;
+/// The at-rest test (Orca::stays_at_rest) scans the whole crowd for each standing agent: worth it
+/// against a neighbour search in crowds of up to this many, not in the thousands.
+constexpr std::size_t kRestScanMaxAgents = 256;
+/// Relative margin on (r_a + r_b)^2 above which two agents at rest are apart for that test; far
+/// above rounding (1e-16), far below any real gap.
+constexpr double kRestContactMargin = 1e-9;
 }  // namespace
 
-std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
-                                    std::size_t i, double dt, const NeighborIndex& index,
-                                    std::span<int> previous_neighbors,
-                                    ThreadScratch& scratch) const {
+std::size_t Orca::fixed_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
+                                    std::size_t i, double dt, ThreadScratch& scratch) const {
   const Agent& a = crowd.agents[i];
   std::vector<Line>& lines = scratch.lines;
   lines.clear();
@@ -49,7 +53,15 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const Vehi
       if (c.region != VoRegion::kUndefined) lines.push_back(c.line);
     }
   }
+  return num_hard;
+}
 
+void Orca::neighbor_constraints(const CrowdView& crowd, std::size_t i, double dt,
+                                const NeighborIndex& index, std::span<int> previous_neighbors,
+                                ThreadScratch& scratch) const {
+  const Agent& a = crowd.agents[i];
+  std::vector<Line>& lines = scratch.lines;
+  const double range_sq = sqr(params_.neighbor_dist);
   // Last step's neighbours are still max_neighbors agents; the farthest of them now bounds the
   // distance of the max_neighbors-th nearest, so the search can start with that range.
   double hint_sq = 0.0;
@@ -79,7 +91,64 @@ std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const Vehi
                                                b.velocity, b.radius, params_.time_horizon, dt, 0.5);
     if (c.region != VoRegion::kUndefined) lines.push_back(c.line);
   }
+}
+
+std::size_t Orca::build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
+                                    std::size_t i, double dt, const NeighborIndex& index,
+                                    std::span<int> previous_neighbors,
+                                    ThreadScratch& scratch) const {
+  const std::size_t num_hard = fixed_constraints(crowd, shapes, i, dt, scratch);
+  neighbor_constraints(crowd, i, dt, index, previous_neighbors, scratch);
   return num_hard;
+}
+
+bool Orca::stays_at_rest(const CrowdView& crowd, std::size_t i, double dt,
+                         std::span<const Line> fixed_lines) const {
+  const Agent& a = crowd.agents[i];
+  if (a.velocity.x() != 0.0 || a.velocity.y() != 0.0 || a.pref_velocity.x() != 0.0 ||
+      a.pref_velocity.y() != 0.0 || crowd.agents.size() > kRestScanMaxAgents) {
+    return false;
+  }
+  // The LP's test of a line against its starting point, v_pref (solve_lp2).
+  const auto permits_rest = [&a](const Line& l) { return !(det(l.direction, l.point - a.pref_velocity) > 0.0); };
+  for (const Line& l : fixed_lines) {
+    if (!permits_rest(l)) return false;
+  }
+  // Every agent the neighbour search could pick (a superset does no harm: it can only say no).
+  const double range_sq = sqr(params_.neighbor_dist);
+  for (std::size_t j = 0; j < crowd.agents.size(); ++j) {
+    const Agent& b = crowd.agents[j];
+    const double dist_sq = abs_sq(b.position - a.position);
+    if (j == i || !(dist_sq <= range_sq)) continue;
+    if (b.velocity.x() == 0.0 && b.velocity.y() == 0.0) {
+      // Relative velocity 0: a leg's line passes through 0, the cut-off circle's has 0 on its
+      // permitted side, each of the two products of det() keeping the sign of (r - |p|) <= 0
+      // through rounding. The margin keeps the branch test and that sign consistent near contact.
+      if (dist_sq > sqr(a.radius + b.radius) * (1.0 + kRestContactMargin)) continue;
+      return false;  // touching: it may be pushed
+    }
+    const AgentConstraint c = agent_constraint(a.position, a.velocity, a.radius, b.position, b.velocity,
+                                               b.radius, params_.time_horizon, dt, 0.5);
+    if (c.region != VoRegion::kUndefined && !permits_rest(c.line)) return false;
+  }
+  return true;
+}
+
+AgentUpdate Orca::update_agent(const CrowdView& crowd, std::span<const VehicleShape> shapes,
+                               std::size_t i, double dt, const NeighborIndex& index,
+                               std::span<int> previous_neighbors, ThreadScratch& scratch) const {
+  const Agent& a = crowd.agents[i];
+  if (!crowd.simulated.empty() && !crowd.simulated[i]) {
+    return {preferred_velocity_within_max(a), a.patience, true};
+  }
+  const std::size_t num_hard = fixed_constraints(crowd, shapes, i, dt, scratch);
+  if (stays_at_rest(crowd, i, dt, scratch.lines)) {
+    // The LP starts at v_pref = 0 and moves only at a line that excludes it: no line does, so
+    // the answer is the same for any choice of neighbours, none included.
+    return choose_velocity(a, {}, 0, dt, scratch);
+  }
+  neighbor_constraints(crowd, i, dt, index, previous_neighbors, scratch);
+  return choose_velocity(a, scratch.lines, num_hard, dt, scratch);
 }
 
 AgentUpdate Orca::choose_velocity(const Agent& agent, std::span<const Line> lines,
@@ -123,17 +192,8 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   const auto previous = [&ws, slots](std::size_t i) {
     return std::span<int>(ws.previous_neighbors).subspan(i * slots, slots);
   };
-  const auto skipped = [&crowd](std::size_t i) { return !crowd.simulated.empty() && !crowd.simulated[i]; };
   if (threads == 1) {
-    ThreadScratch& scratch = ws.per_thread[0];
-    for (std::size_t i = 0; i < n; ++i) {
-      if (skipped(i)) {
-        out[i] = {preferred_velocity_within_max(crowd.agents[i]), crowd.agents[i].patience, true};
-        continue;
-      }
-      const std::size_t num_hard = build_constraints(crowd, shapes, i, dt, index, previous(i), scratch);
-      out[i] = choose_velocity(crowd.agents[i], scratch.lines, num_hard, dt, scratch);
-    }
+    for (std::size_t i = 0; i < n; ++i) out[i] = update_agent(crowd, shapes, i, dt, index, previous(i), ws.per_thread[0]);
     return;
   }
   // Each agent's result depends only on the snapshot, so any split over threads gives the same
@@ -142,12 +202,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
     ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
-    if (skipped(k)) {
-      out[k] = {preferred_velocity_within_max(crowd.agents[k]), crowd.agents[k].patience, true};
-      continue;
-    }
-    const std::size_t num_hard = build_constraints(crowd, shapes, k, dt, index, previous(k), scratch);
-    out[k] = choose_velocity(crowd.agents[k], scratch.lines, num_hard, dt, scratch);
+    out[k] = update_agent(crowd, shapes, k, dt, index, previous(k), scratch);
   }
 }
 

@@ -30,16 +30,34 @@ class Orca : public MotionModel {
   std::size_t build_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
                                 std::size_t i, double dt, const NeighborIndex& index,
                                 std::span<int> previous_neighbors, ThreadScratch& scratch) const;
+  /// True when agent i stands (v = v_pref = 0) and no half-plane can exclude 0: not
+  /// `fixed_lines` (its obstacle and vehicle lines), nor any agent's within neighbor_dist. Then
+  /// its LP returns 0 whichever neighbours are chosen, and compute() skips the search; agents at
+  /// rest that do not touch it are passed without building their lines (see orca.cpp).
+  bool stays_at_rest(const CrowdView& crowd, std::size_t i, double dt,
+                     std::span<const Line> fixed_lines) const;
 
  protected:
   /// The pedestrian's share of the avoidance of the vehicle at footprint gap `gap` (m).
   virtual double vehicle_responsibility(double /*gap*/) const { return 0.5; }
   /// Picks the new velocity from the half-planes (eq. (6)); PORCA replaces this by eq. (7).
+  /// Contract the at-rest shortcut relies on: for v_pref = 0, every set of lines that 0 satisfies
+  /// gives the same answer as no lines.
   virtual AgentUpdate choose_velocity(const Agent& agent, std::span<const Line> lines,
                                       std::size_t num_hard, double dt,
                                       ThreadScratch& scratch) const;
 
  private:
+  /// Obstacle lines (returned: how many, the fallback keeps them hard), then the vehicles'.
+  std::size_t fixed_constraints(const CrowdView& crowd, std::span<const VehicleShape> shapes,
+                                std::size_t i, double dt, ThreadScratch& scratch) const;
+  /// Appends the nearest agents' lines (the k-d tree's choice and order).
+  void neighbor_constraints(const CrowdView& crowd, std::size_t i, double dt, const NeighborIndex& index,
+                            std::span<int> previous_neighbors, ThreadScratch& scratch) const;
+  AgentUpdate update_agent(const CrowdView& crowd, std::span<const VehicleShape> shapes, std::size_t i,
+                           double dt, const NeighborIndex& index, std::span<int> previous_neighbors,
+                           ThreadScratch& scratch) const;
+
   OrcaParams params_;
 };
 

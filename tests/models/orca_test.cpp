@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "models/porca.h"
 #include "models/preferred_velocity.h"
 
 namespace porca::models {
@@ -198,4 +199,101 @@ TEST(Orca, AgentsDoNotEnterObstacles) {
 }
 
 }  // namespace
+// The at-rest shortcut (Orca::stays_at_rest) is exact: wherever it fires, every line the full
+// step would build permits 0, so the full LP returns 0 too, and the step's answer is the full
+// solve's to the bit. Crowds of standing people (some touching, to the last ulp), walkers, a
+// vehicle at rest, creeping or driving, and an obstacle.
+TEST(Orca, StandingAgentsShortcutEqualsTheFullSolve) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(0.0, 8.0), y(0.0, 6.0), unit(0.0, 1.0);
+  const std::vector<Polygon> polygons = {{Vec2(3.0, 7.0), Vec2(5.0, 7.0), Vec2(5.0, 7.5), Vec2(3.0, 7.5)}};
+  const ObstacleSet obstacles(polygons);
+  const Orca orca;
+  const Porca porca;
+  int fired = 0, touching = 0, standing = 0;
+  for (int crowd_no = 0; crowd_no < 300; ++crowd_no) {
+    std::vector<Agent> agents(20);
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      Agent& a = agents[i];
+      a.position = Vec2(x(rng), y(rng));
+      const double kind = unit(rng);
+      if (kind > 0.7) a.velocity = Vec2(unit(rng) - 0.5, unit(rng) - 0.5);
+      if (kind > 0.6) a.pref_velocity = Vec2(1.2 * (unit(rng) - 0.5), 1.2 * (unit(rng) - 0.5));
+      if (i % 5 == 1) {  // touching the previous agent: exactly, or a few ulp / 1e-9 either way
+        const double r = agents[i - 1].radius + a.radius;
+        const double scale[] = {1.0, 1.0 + 1e-15, 1.0 - 1e-15, 1.0 + 1e-9, 1.0 + 2e-9, 1.0 - 1e-9};
+        const double angle = 6.283 * unit(rng);
+        a.position = agents[i - 1].position + r * scale[crowd_no % 6] * Vec2(std::cos(angle), std::sin(angle));
+      }
+    }
+    VehicleAgent vehicle;
+    vehicle.position = Vec2(x(rng), y(rng));
+    const double speeds[] = {0.0, 0.02, 1.0};
+    vehicle.velocity = speeds[crowd_no % 3] * Vec2(1.0, 0.0);
+    const std::vector<VehicleAgent> vehicles = {vehicle};
+    const CrowdView view{agents, crowd_no % 2 ? &obstacles : nullptr, vehicles};
+    for (const Orca* model : {&orca, static_cast<const Orca*>(&porca)}) {
+      ModelWorkspace ws;
+      std::vector<AgentUpdate> out(agents.size());
+      model->compute(view, 0.1, out, ws);
+      // The full lines of every agent, from the same tree.
+      std::vector<Vec2> positions;
+      for (const Agent& a : agents) positions.push_back(a.position);
+      AgentKdTree tree;
+      tree.build(positions);
+      std::vector<VehicleShape> shapes;
+      shapes.emplace_back(vehicle);
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const Agent& a = agents[i];
+        ThreadScratch scratch;
+        std::vector<int> previous(10, -1);
+        const std::size_t num_hard = model->build_constraints(view, shapes, i, 0.1, NeighborIndex{tree}, previous, scratch);
+        const bool at_rest = a.velocity == Vec2::Zero() && a.pref_velocity == Vec2::Zero();
+        standing += at_rest;
+        // Its obstacle and vehicle lines alone: the same step for a crowd of one.
+        ThreadScratch alone_scratch;
+        AgentKdTree alone_tree;
+        alone_tree.build(std::span<const Vec2>(&a.position, 1));
+        model->build_constraints(CrowdView{std::span<const Agent>(&a, 1), view.obstacles, vehicles}, shapes, 0,
+                                 0.1, NeighborIndex{alone_tree}, previous, alone_scratch);
+        if (!model->stays_at_rest(view, i, 0.1, alone_scratch.lines)) {
+          if (at_rest && (i % 5 == 1)) ++touching;
+          continue;
+        }
+        ++fired;
+        for (const Line& l : scratch.lines) {
+          ASSERT_FALSE(det(l.direction, l.point) > 0.0) << "crowd " << crowd_no << " agent " << i;
+        }
+        Vec2 full;
+        if (model == &orca) {
+          ASSERT_TRUE(solve_orca_velocity(scratch.lines, num_hard, a.max_speed, a.pref_velocity, full, scratch.lp));
+        } else {
+          ASSERT_TRUE(solve_patience_objective(scratch.lines, a.max_speed, a.pref_velocity, a.patience, full));
+        }
+        EXPECT_EQ(full, Vec2::Zero());
+        EXPECT_EQ(out[i].velocity, full) << "crowd " << crowd_no << " agent " << i;
+        EXPECT_EQ(out[i].patience, model == &orca ? a.patience : 1.0);
+      }
+    }
+  }
+  // The test means something only if the shortcut fired often and touching pairs were refused.
+  EXPECT_GT(fired, 1000);
+  EXPECT_GT(touching, 20);
+  EXPECT_GT(standing, fired);
+}
+
+TEST(Orca, StandingAgentInAWalkersWayStepsAside) {
+  std::vector<Agent> agents(2);
+  agents[0].position = Vec2(0.0, 0.0);
+  agents[1].position = Vec2(-1.0, 0.05);
+  agents[1].velocity = agents[1].pref_velocity = Vec2(1.0, 0.0);
+  const Porca porca;
+  const CrowdView view{agents, nullptr, {}};
+  EXPECT_FALSE(porca.stays_at_rest(view, 0, 0.1, {}));
+  ModelWorkspace ws;
+  std::vector<AgentUpdate> out(2);
+  porca.compute(view, 0.1, out, ws);
+  EXPECT_GT(out[0].velocity.norm(), 0.05);
+}
+
 }  // namespace porca::models
