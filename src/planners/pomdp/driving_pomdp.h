@@ -70,7 +70,8 @@ struct DrivingPomdpParams {
   /// pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
   /// Infinity (the default): rollouts use the full model, the exact DESPOT lower bound. A finite
-  /// range is an approximation: 3 m made decisions 1.6-2.9x faster (docs/PERFORMANCE.md); 3 m
+  /// range is an approximation: 3 m made plaza and oncoming decisions about 2x faster, not the
+  /// stationary crowd's, and kept every Table II interval at 300 trials (docs/PERFORMANCE.md); 3 m
   /// covers PORCA's responsibility ramp (1.5 m) with room to spare.
   double rollout_model_range = std::numeric_limits<double>::infinity();
 };
