@@ -14,7 +14,6 @@ std::string bound_text(const Bound& b, bool integer) {
   return std::isinf(b.value) ? (b.value > 0 ? "inf" : "-inf") : format_double(b.value);
 }
 
-
 /// A table cell: pipes would end the cell.
 std::string cell(std::string text) {
   for (std::size_t i = text.find('|'); i != std::string::npos; i = text.find('|', i + 2)) text.replace(i, 1, "\\|");

@@ -114,7 +114,7 @@ TEST(BenchCli, BadInputIsOneLineExitTwoAndLeavesResultsUntouched) {
   TempDir dir;
   ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("b")).status, 0);
   const std::string before = read_text(dir.file("b/summary.json"));
-  const std::string scen = std::string(PORCA_SOURCE_DIR) + "/scenarios/oncoming_crowd.json";
+  const std::string scen = kScenarios + "oncoming_crowd.json";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"bench --scenarios nowhere --trials 1 --out " + dir.file("x"), "nowhere"},
       {"bench --scenarios " + scen + " --planners teleport --trials 1 --out " + dir.file("x"), "teleport"},

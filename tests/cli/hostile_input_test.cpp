@@ -20,7 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-
 json shipped(const std::string& name) { return json::parse(read_text(kScenarios + name + ".json")); }
 
 /// Bad input: exit 2, one line naming `needle`.

@@ -13,7 +13,6 @@
 namespace porca::testing {
 namespace {
 
-
 TEST(RunCli, PrintsTheTrialFieldsAsOneJsonLine) {
   const auto r = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --planner const-speed --seed 3");
   ASSERT_EQ(r.status, 0) << r.err;
