@@ -15,21 +15,19 @@ namespace {
 using sim::above;
 using sim::in;
 
-/// The driving planners' search at the paper's K = 100 scenarios, with a fixed 100 trials per
-/// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
-/// any thread count; `trials=0` searches for time_per_move instead. Two approximations in the
-/// rollouts (the lower bound; the tree keeps the full model) pay for it: 3 steps (1 s) instead of
-/// 6, and pedestrians farther than 3 m from the footprint walk by Pref-Vel there. Their effect on
-/// Table II and against the paper's budget is measured in docs/PERFORMANCE.md.
+/// The driving planners' search: K = 30 scenarios and 50 trials per decision, fixed so that
+/// results are bit-identical per seed at any thread count. The paper's K = 100 in 0.3 s of wall
+/// clock is `scenarios=100 trials=0`. K = 100 with 100 trials and 3-step rollouts beyond 3 m by
+/// Pref-Vel was tried as the default and withdrawn: POMDP-Pref-Vel then stays put in front of
+/// the stationary crowd in a quarter of the trials (docs/PERFORMANCE.md).
 PomdpConfig pomdp_defaults(std::string motion_model) {
   PomdpConfig c;
-  c.despot.scenarios = 100;
-  c.despot.max_trials = 100;
+  c.despot.scenarios = 30;
+  c.despot.max_trials = 50;
   c.despot.time_per_move = 0.3;
   c.despot.max_depth = 90;
-  c.despot.rollout_depth = 3;
+  c.despot.rollout_depth = 6;
   c.despot.continue_rollouts = true;  // a PORCA step costs far more than a state copy
-  c.pomdp.rollout_model_range = 3.0;
   c.motion_model = std::move(motion_model);
   return c;
 }

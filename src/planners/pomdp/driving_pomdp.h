@@ -69,11 +69,10 @@ struct DrivingPomdpParams {
   /// m, > 0 or infinity: in rollouts (the lower bound only; the tree always uses the full model),
   /// pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
-  /// Infinity (this struct's default): rollouts use the full model, the exact DESPOT lower bound.
-  /// A finite range is an approximation, the POMDP planners' default at 3 m (planner_fields.cpp):
-  /// it made plaza and oncoming decisions about 2x faster, not the stationary crowd's, and kept
-  /// every Table II interval at 300 trials (docs/PERFORMANCE.md); 3 m covers PORCA's
-  /// responsibility ramp (1.5 m) with room to spare.
+  /// Infinity (the default): rollouts use the full model, the exact DESPOT lower bound. A finite
+  /// range is an approximation: 3 m made plaza and oncoming decisions about 2x faster, not the
+  /// stationary crowd's, and kept every Table II interval at 300 trials (docs/PERFORMANCE.md); 3 m
+  /// covers PORCA's responsibility ramp (1.5 m) with room to spare.
   double rollout_model_range = std::numeric_limits<double>::infinity();
 };
 
