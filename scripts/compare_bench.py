@@ -13,8 +13,8 @@ as they are: run the longer benchmark with --trials N for a like-for-like summar
 import json
 import sys
 
-METRICS = [("success", "success_rate"), ("collision rate", "collision_rate"),
-           ("travel time s", "travel_time_s"), ("accel+decel", "accel_decel")]
+METRICS = [("success", "success_rate", 3), ("collision rate", "collision_rate", 3),
+           ("travel time s", "travel_time_s", 2), ("accel+decel", "accel_decel", 1)]
 
 
 def load(d):
@@ -56,7 +56,7 @@ def main(argv):
     a_rows, a_trials = load(a_dir)
     b_rows, b_trials = load(b_dir)
     b_by_key = {(t["scenario"], t["planner"], t["trial"]): t for t in b_trials}
-    print("| scenario | planner | run | " + " | ".join(name for name, _ in METRICS) + " | same trials |")
+    print("| scenario | planner | run | " + " | ".join(name for name, _, _ in METRICS) + " | same trials |")
     print("|---|---|---|" + "---|" * (len(METRICS) + 1))
     apart = []
     for key, ra in a_rows.items():
@@ -68,10 +68,9 @@ def main(argv):
         pairs = [(x, y) for x, y in pairs if y is not None]
         same = sum(1 for x, y in pairs if outcome(x) == outcome(y))
         for label, r, tail in ((a_label, ra, ""), (b_label, rb, f"{same} of {len(pairs)}")):
-            cells = [cell(r.get(field), 2 if field in ("travel_time_s",) else (1 if field == "accel_decel" else 3))
-                     for _, field in METRICS]
+            cells = [cell(r.get(field), digits) for _, field, digits in METRICS]
             print(f"| {key[0]} | {key[1]} | {label} | " + " | ".join(cells) + f" | {tail} |")
-        for name, field in METRICS:
+        for name, field, _ in METRICS:
             if not overlaps(ra.get(field), rb.get(field)):
                 apart.append(f"{key[0]} {key[1]}: {name}")
     if apart:
