@@ -17,9 +17,9 @@ using sim::in;
 
 /// The driving planners' search: K = 30 scenarios and 50 trials per decision, fixed so that
 /// results are bit-identical per seed at any thread count. The paper's K = 100 in 0.3 s of wall
-/// clock is `scenarios=100 trials=0`. K = 100 with 100 trials and 3-step rollouts beyond 3 m by
-/// Pref-Vel was tried as the default and withdrawn: POMDP-Pref-Vel then stays put in front of
-/// the stationary crowd in a quarter of the trials (docs/PERFORMANCE.md).
+/// clock is `scenarios=100 trials=0`. K = 100 with 100 trials and 3-step rollouts (pedestrians
+/// beyond 3 m walking by Pref-Vel in them) was tried as the default and withdrawn: POMDP-Pref-Vel
+/// then stays put in front of the stationary crowd in a quarter of the trials (docs/PERFORMANCE.md).
 PomdpConfig pomdp_defaults(std::string motion_model) {
   PomdpConfig c;
   c.despot.scenarios = 30;
