@@ -5,10 +5,7 @@ each interval overlaps its twin, and how many trials (same index, so the same se
 used the same base seed) ended alike in outcome and travel time. A markdown table on stdout;
 exit 1 when an interval does not overlap (the difference then needs explaining), 2 on bad input.
 
-    scripts/compare_bench.py [--max-trial N] A_DIR A_LABEL B_DIR B_LABEL
-
---max-trial N compares trials 0..N-1 only in the trial-by-trial count (the summaries are taken
-as they are: run the longer benchmark with --trials N for a like-for-like summary).
+    scripts/compare_bench.py A_DIR A_LABEL B_DIR B_LABEL
 """
 import json
 import sys
@@ -45,10 +42,6 @@ def outcome(t):
 
 
 def main(argv):
-    max_trial = None
-    if len(argv) >= 2 and argv[0] == "--max-trial":
-        max_trial = int(argv[1])
-        argv = argv[2:]
     if len(argv) != 4:
         print(__doc__, file=sys.stderr)
         return 2
@@ -64,7 +57,7 @@ def main(argv):
         if rb is None:
             continue
         pairs = [(t, b_by_key.get((t["scenario"], t["planner"], t["trial"]))) for t in a_trials
-                 if (t["scenario"], t["planner"]) == key and (max_trial is None or t["trial"] < max_trial)]
+                 if (t["scenario"], t["planner"]) == key]
         pairs = [(x, y) for x, y in pairs if y is not None]
         same = sum(1 for x, y in pairs if outcome(x) == outcome(y))
         for label, r, tail in ((a_label, ra, ""), (b_label, rb, f"{same} of {len(pairs)}")):
