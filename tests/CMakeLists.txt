@@ -5,9 +5,11 @@ add_executable(models_tests
   models/agent_grid_test.cpp
   models/agent_kd_tree_test.cpp
   models/linear_program_test.cpp
+  models/obstacle_set_test.cpp
   models/orca_test.cpp
   models/patience_test.cpp
   models/porca_test.cpp
+  models/rounding_test.cpp
   models/social_force_test.cpp
   models/swept_contact_test.cpp
   models/velocity_obstacle_test.cpp)

@@ -4,6 +4,12 @@
 
 namespace porca::models {
 
+namespace {
+/// Relative margin of the subtree-box skip in query_node(): far above the rounding of a squared
+/// distance (1e-16 relative), far below any gap that matters.
+constexpr double kBoxSkipMargin = 1e-9;
+}  // namespace
+
 ObstacleSet::ObstacleSet(std::span<const Polygon> polygons) {
   for (const Polygon& polygon : polygons) {
     Bounds b{polygon[0].x(), polygon[0].y(), polygon[0].x(), polygon[0].y()};
@@ -121,11 +127,23 @@ int ObstacleSet::build(std::vector<int> edges) {
   }
 
   const int node = static_cast<int>(nodes_.size());
-  nodes_.push_back(Node{split, -1, -1});
+  nodes_.push_back(Node{split, -1, -1, {}});
   const int left = build(std::move(left_edges));
   const int right = build(std::move(right_edges));
-  nodes_[static_cast<std::size_t>(node)].left = left;
-  nodes_[static_cast<std::size_t>(node)].right = right;
+  // The split edge is final now (only edges still in a list are cut), and so are the sides'.
+  const Vec2& a = vertices_[static_cast<std::size_t>(split)].point;
+  const Vec2& b = vertices_[static_cast<std::size_t>(vertices_[static_cast<std::size_t>(split)].next)].point;
+  Bounds box{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()), std::max(a.y(), b.y())};
+  for (const int side : {left, right}) {
+    if (side < 0) continue;
+    const Bounds& s = nodes_[static_cast<std::size_t>(side)].bounds;
+    box = {std::min(box.min_x, s.min_x), std::min(box.min_y, s.min_y), std::max(box.max_x, s.max_x),
+           std::max(box.max_y, s.max_y)};
+  }
+  Node& n = nodes_[static_cast<std::size_t>(node)];
+  n.left = left;
+  n.right = right;
+  n.bounds = box;
   return node;
 }
 
@@ -144,6 +162,13 @@ void ObstacleSet::query_node(int node, const Vec2& position, double range_sq,
                              std::vector<std::pair<double, int>>& out) const {
   if (node < 0) return;
   const Node& n = nodes_[static_cast<std::size_t>(node)];
+  // No edge of the subtree is nearer than its box. The margin keeps the skip exact against the
+  // rounding of the segment distance (a point on an edge may round an ulp outside the box).
+  const Bounds& b = n.bounds;
+  if (dist_sq_point_box(position.x(), position.y(), b.min_x, b.min_y, b.max_x, b.max_y) >
+      range_sq * (1.0 + kBoxSkipMargin)) {
+    return;
+  }
   const Vertex& v1 = vertices_[static_cast<std::size_t>(n.vertex)];
   const Vertex& v2 = vertices_[static_cast<std::size_t>(v1.next)];
   const double agent_left_of_line = left_of(v1.point, v2.point, position);

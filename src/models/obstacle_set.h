@@ -46,14 +46,17 @@ class ObstacleSet {
              std::vector<std::pair<double, int>>& out) const;
 
  private:
+  struct Bounds {
+    double min_x, min_y, max_x, max_y;
+  };
+
   struct Node {
     int vertex = -1;
     int left = -1;
     int right = -1;
-  };
-
-  struct Bounds {
-    double min_x, min_y, max_x, max_y;
+    /// Every edge of the subtree (its split edge and both sides) lies in this box, so a query
+    /// out of range of it skips the subtree: the near side is not descended for nothing.
+    Bounds bounds{};
   };
 
   int build(std::vector<int> edges);

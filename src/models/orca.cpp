@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "models/rounding.h"
 #include "models/velocity_obstacle.h"
 #include "models/vehicle_footprint.h"
 
@@ -73,7 +74,7 @@ void Orca::neighbor_constraints(const CrowdView& crowd, std::size_t i, double dt
     }
     hint_sq = std::max(hint_sq, abs_sq(a.position - crowd.agents[static_cast<std::size_t>(j)].position));
   }
-  if (hint_sq > 0.0) hint_sq = std::nextafter(hint_sq, range_sq);  // the search range is strict
+  if (hint_sq > 0.0) hint_sq = next_up_below(hint_sq, range_sq);  // the search range is strict
   const bool unique = index.grid != nullptr && hint_sq > 0.0 && hint_sq < range_sq &&
                       index.grid->query_unique(a.position, static_cast<int>(i), hint_sq,
                                                params_.max_neighbors, scratch.neighbors);

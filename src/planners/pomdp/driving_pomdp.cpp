@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "models/preferred_velocity.h"
+#include "models/rounding.h"
 #include "models/vehicle_footprint.h"
 #include "sim/vehicle.h"
 
@@ -163,11 +164,11 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, std::uint64_t random, int actio
   out.reward = reward(speed, action, hit, goal);
   out.terminal = hit || goal;
   // Observation hash.
-  std::uint64_t h = mix64(static_cast<std::uint64_t>(std::llround(s.arc / 0.5)));
-  h = derive_seed(h, static_cast<std::uint64_t>(std::llround(speed / dv_)));
+  std::uint64_t h = mix64(static_cast<std::uint64_t>(models::round_half_away(s.arc / 0.5)));
+  h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(speed / dv_)));
   for (const auto& p : s.pedestrians) {
-    h = derive_seed(h, static_cast<std::uint64_t>(std::llround(p.position.x() / params_.observation_cell)));
-    h = derive_seed(h, static_cast<std::uint64_t>(std::llround(p.position.y() / params_.observation_cell)));
+    h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(p.position.x() / params_.observation_cell)));
+    h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(p.position.y() / params_.observation_cell)));
   }
   out.observation = h;
   return out;
