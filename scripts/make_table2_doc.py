@@ -12,6 +12,8 @@ D = sys.argv[1] if len(sys.argv) > 1 else "results/table2"
 S = json.load(open(f"{D}/summary.json"))
 M = json.load(open(f"{D}/manifest.json"))
 P = json.load(open(f"{D}/previous_summary.json")) if os.path.exists(f"{D}/previous_summary.json") else None
+# The table this one replaced when the search budget changed (K = 30 / 50 -> the paper's K = 100).
+B = json.load(open(f"{D}/budget_previous_summary.json")) if os.path.exists(f"{D}/budget_previous_summary.json") else None
 C = json.load(open(f"{D}/contact_check.json")) if os.path.exists(f"{D}/contact_check.json") else None
 T = [json.loads(line) for line in open(f"{D}/trials.jsonl")]
 rows = {(r["scenario"], r["planner"]): r for r in S["rows"]}
@@ -63,17 +65,19 @@ def claims():
     return "\n".join(c)
 
 
-def before_after():
-    if P is None:
-        return "(no previous_summary.json)"
-    prev = {(r["scenario"], r["planner"]): r for r in P["rows"]}
+def before_after(previous, name, now=None):
+    """previous -> now, per row of this table; `now`: another summary instead of this table."""
+    if previous is None:
+        return f"(no {name})"
+    prev = {(r["scenario"], r["planner"]): r for r in previous["rows"]}
+    cur = rows if now is None else {(r["scenario"], r["planner"]): r for r in now["rows"]}
     out = ["| scenario | planner | success: before -> now | collision rate: before -> now | travel time s: before -> now | accel+decel: before -> now |",
            "|---|---|---|---|---|---|"]
     for sc in SCEN:
         for p in PLANNERS:
             if (sc, p) not in rows:
                 continue
-            cell = lambda k, d: f"{f(v(sc, p, k, prev), d)} -> {f(v(sc, p, k), d)}"
+            cell = lambda k, d: f"{f(v(sc, p, k, prev), d)} -> {f(v(sc, p, k, cur), d)}"
             out.append(f"| {sc} | {p} | {cell('success_rate', 3)} | {cell('collision_rate', 3)} | "
                        f"{cell('travel_time_s', 2)} | {cell('accel_decel', 1)} |")
     return "\n".join(out)
@@ -112,18 +116,53 @@ def freezes():
                       "|---|---|---|---|---|"] + out)
 
 
+def budget():
+    """The POMDP planners' search as the manifest says it ran: the defaults, or --param values."""
+    params = M["config"].get("params", {})
+    get = lambda k, default: params.get(f"pomdp-porca.{k}", default)
+    if not params:
+        return "at the defaults of its version (docs/PLANNERS.md)"
+    same = all(params.get(k.replace("pomdp-porca.", "pomdp-pref-vel.")) == x
+               for k, x in params.items() if k.startswith("pomdp-porca."))
+    text = (f"K = {get('scenarios', '?')} scenarios for {get('trials', '?')} DESPOT trials per decision, "
+            f"rollouts of {get('rollout_depth', '?')} steps with pedestrians beyond "
+            f"{get('rollout_model_range', '?')} m of the footprint walking by Pref-Vel in them")
+    return text + (" (both POMDP planners)" if same else " (POMDP-PORCA; POMDP-Pref-Vel: see the manifest)")
+
+
+def command():
+    params = M["config"].get("params", {})
+    return "`porca bench`" + ("".join(f" `--param {k}={x}`" for k, x in sorted(params.items())) if params
+                              else " with no flags")
+
+
+FILES = ", ".join(f"`{n}`" for n in ["summary.json", "summary.csv", "trials.jsonl", "manifest.json", "plots/",
+                                    "contact_check.json", "previous_summary.json", "budget_previous_summary.json"]
+                  if os.path.exists(f"{D}/{n.rstrip('/')}"))
+BUDGET_SECTION = "" if B is None else f"""
+## The search budget: this table against the one before it
+
+The table before this one (`budget_previous_summary.json`, the same code but for the search) ran
+the POMDP planners at K = 30 scenarios and 50 DESPOT trials per decision with exact 6-step
+rollouts. Reactive and Dynamic-Hybrid-A* do not search, so their rows must not move; Const-Speed
+drives at POMDP-PORCA's mean speed, so its row follows that.
+
+{before_after(B, "budget_previous_summary.json")}
+"""
+NOW_NOTE = ("" if B is None else
+            ' "Now" here is the first table after the fix\n(`budget_previous_summary.json`, K = 30 / 50),'
+            ' so that the search budget below does not blur it.')
 wall = M.get("wall_time_s_this_invocation", 0)
 trial_wall = sum(t["wall_time_s"] for t in T)
 pomdp_wall = sum(t["wall_time_s"] for t in T if t["planner"].startswith("pomdp"))
 doc = f"""# Table II: driving among pedestrians, beside the paper's
 
-`porca bench` with no flags (3 scenarios x 5 planners x 300 trials, seed 1), committed in
-`results/table2/` (`summary.json`, `summary.csv`, `trials.jsonl`, `manifest.json`, `plots/`,
-`contact_check.json`, `previous_summary.json`). Version {M['version']}, {M['compiler']},
+{command()} (3 scenarios x 5 planners x 300 trials, seed 1), committed in
+`results/table2/` ({FILES}). Version {M['version']}, {M['compiler']},
 {M['threads']} threads on {M['host']} (2 cores): **{wall/60:.1f} minutes** wall time
 ({trial_wall/60:.1f} trial-minutes, {100*pomdp_wall/max(trial_wall, 1e-9):.0f} % of them POMDP
-trials). The POMDP planners search K = 30 scenarios for 50 DESPOT trials per decision, not the
-paper's K = 100 in 0.3 s (why: docs/PERFORMANCE.md). Const-Speed drove at POMDP-PORCA's mean
+trials). The POMDP planners search {budget()}; the paper's is K = 100 in 0.3 s of wall clock
+(docs/PERFORMANCE.md compares the two). Const-Speed drove at POMDP-PORCA's mean
 speed: {', '.join(f'{k} {x:.3f} m/s' for k, x in M['const_speed_speeds'].items())}.
 
 This page is written by `scripts/make_table2_doc.py` from those files.
@@ -147,9 +186,10 @@ one step late and gated on the next step's speed; its POMDP moved pedestrians by
 the action while the world used the speed before it; MAINTAIN was noise-free; and the
 stationary crowd had 40 people. Now: contacts in continuous time over each step (the same test
 the POMDP plans with), one clock, noise on every action, and 20 people, the count chosen by a
-rule fixed before the density sweep was read (docs/SCENARIOS.md).
+rule fixed before the density sweep was read (docs/SCENARIOS.md).{NOW_NOTE}
 
-{before_after()}
+{before_after(P, "previous_summary.json", B)}
+{BUDGET_SECTION}
 
 ## Contacts re-measured from the traces
 

@@ -146,6 +146,30 @@ TEST(Despot, ATrialBudgetedSearchIsRepeatableAtAnyThreadCount) {
   EXPECT_NE(std::get<1>(run(1, 5)), 0);
 }
 
+TEST(Despot, AReusedSearchObjectSearchesAsAFreshOne) {
+  // The planner keeps one Despot for all decisions: a search must not depend on the ones
+  // before it (other particles, another model, another seed, a larger tree).
+  const Coin coin, other;
+  DespotParams p;
+  p.scenarios = 80;
+  p.max_trials = 150;
+  p.continue_rollouts = true;  // the kept rollouts are slots too
+  const auto stats_of = [](Despot<Coin>& d, int k, std::uint64_t seed) {
+    planners::DespotStats st;
+    const int a = d.search(coin_particles(k), seed, &st);
+    return std::make_tuple(a, st.nodes, st.lower, st.upper, st.max_depth, st.particle_steps, st.rollout_steps);
+  };
+  Despot<Coin> reused(coin, p);
+  stats_of(reused, 80, 11);  // a first decision fills the slots
+  reused.set_model(other);
+  for (const std::uint64_t seed : {3u, 4u, 5u}) {
+    Despot<Coin> fresh(other, p);
+    EXPECT_EQ(stats_of(reused, 80, seed), stats_of(fresh, 80, seed)) << seed;
+  }
+  Despot<Coin> fresh(other, p);
+  EXPECT_EQ(stats_of(reused, 20, 9), stats_of(fresh, 20, 9));  // fewer particles than before
+}
+
 TEST(Belief, ASteadyWalkerToGoalThreeIsRecognisedWithinTwoSeconds) {
   const std::vector<sim::Vec2> goals = {{20, 0}, {0, 20}, {-20, 0}, {14, 14}, {0, -20}};
   planners::IntentionBelief belief(goals);

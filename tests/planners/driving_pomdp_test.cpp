@@ -179,6 +179,28 @@ TEST(DrivingPomdp, TheBrakeNearRolloutPolicyBrakesWithinThreeMetres) {
   EXPECT_EQ(pomdp.default_action(st), 0);
 }
 
+TEST(DrivingPomdp, TheStatesPoseFollowsItsArc) {
+  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
+      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {8, 0}, {8, 8}});  // a corner: the heading changes with the arc
+  const planners::DrivingPomdp pomdp(s, *model, path, {});
+  planners::DrivingPomdp::State st;
+  st.speed = 1.0;
+  for (const double arc : {2.0, 9.0, 2.0, 12.5}) {  // set by hand: the cache must notice
+    st.arc = arc;
+    const sim::Pose want = pomdp.vehicle_pose(arc);
+    EXPECT_EQ(pomdp.pose_of(st).position, want.position) << arc;
+    EXPECT_EQ(pomdp.pose_of(st).heading, want.heading) << arc;
+  }
+  planners::DrivingPomdp::Scratch scratch;
+  for (int k = 0; k < 5; ++k) {  // and after the model's own steps
+    pomdp.step(st, 7 + static_cast<std::uint64_t>(k), 0, scratch);
+    EXPECT_EQ(pomdp.pose_of(st).position, pomdp.vehicle_pose(st.arc).position);
+    EXPECT_EQ(pomdp.pose_of(st).heading, pomdp.vehicle_pose(st.arc).heading);
+  }
+}
+
 TEST(DrivingPomdp, TheStopShortRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
   const auto s = scenario_from(corridor_json(nlohmann::json::parse(
       R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));

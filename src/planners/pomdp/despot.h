@@ -109,7 +109,12 @@ class Despot {
   using State = typename Model::State;
   using Scratch = typename Model::Scratch;
 
-  Despot(const Model& model, const DespotParams& params) : model_(model), params_(params) {}
+  Despot(const Model& model, const DespotParams& params) : model_(&model), params_(params) {}
+
+  /// Points the next searches at another model of the same type (a new decision's, with its own
+  /// path and vehicles). The object's memory stays: particle slots (their states' buffers), the
+  /// kept rollouts and the expansion buffers are reused, not allocated again for every decision.
+  void set_model(const Model& model) { model_ = &model; }
 
   /// Chooses an action for the belief represented by `particles` (equal weights).
   int search(const std::vector<State>& particles, std::uint64_t seed, DespotStats* stats = nullptr) {
@@ -138,7 +143,7 @@ class Despot {
       }
     }
     if (best < 0) {  // an empty tree (a zero budget): the default policy
-      best = model_.default_action(states_[static_cast<std::size_t>(vnodes_[0].particles[0])]);
+      best = model_->default_action(states_[static_cast<std::size_t>(vnodes_[0].particles[0])]);
     }
     if (stats) {
       stats->trials = trials;
@@ -210,7 +215,9 @@ class Despot {
 
   void reset(const std::vector<State>& particles) {
     const int threads = std::max(1, params_.threads);
-    if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(static_cast<std::size_t>(threads));
+    // Fresh per search: a model's scratch may carry state from step to step (a neighbour
+    // index's order), and a search must not depend on the one before it.
+    scratch_.assign(static_cast<std::size_t>(threads), Scratch{});
     rollout_steps_counted_.assign(static_cast<std::size_t>(threads), 0);
     vnodes_.clear();
     qnodes_.clear();
@@ -218,7 +225,7 @@ class Despot {
     particle_steps_ = rollout_steps_ = 0;
     discount_pow_.resize(static_cast<std::size_t>(params_.max_depth) + 2);
     for (std::size_t d = 0; d < discount_pow_.size(); ++d) {
-      discount_pow_[d] = std::pow(model_.discount(), static_cast<double>(d));
+      discount_pow_[d] = std::pow(model_->discount(), static_cast<double>(d));
     }
     scenario_of_.clear();
     weight_of_.clear();
@@ -257,7 +264,7 @@ class Despot {
       const double value = rollout(p, depth, remaining, scratch(omp_get_thread_num()));
       const double w = weight_of_[static_cast<std::size_t>(p)];
       rollout_value_[i] = w * gd * value;
-      upper_value_[i] = w * gd * model_.upper_bound(states_[static_cast<std::size_t>(p)]);
+      upper_value_[i] = w * gd * model_->upper_bound(states_[static_cast<std::size_t>(p)]);
     }
     for (auto& c : rollout_steps_counted_) {
       rollout_steps_ += c;
@@ -283,7 +290,7 @@ class Despot {
     if (!params_.continue_rollouts) return fresh_rollout(p, depth, remaining, sc);
     Rollout& r = rollouts_[static_cast<std::size_t>(p)];
     const State& start = states_[static_cast<std::size_t>(p)];
-    r.first_action = model_.default_action(start);
+    r.first_action = model_->default_action(start);
     r.rewards.clear();
     r.terminal = false;
     const int from = reuse_from_[static_cast<std::size_t>(p)];
@@ -298,7 +305,7 @@ class Despot {
     }
     const std::size_t reused = r.rewards.size();
     for (int t = static_cast<int>(reused); t < remaining && !r.terminal; ++t) {
-      const int a = model_.default_action(r.last);
+      const int a = model_->default_action(r.last);
       const StepOutcome o = rollout_step(r.last, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
       r.rewards.push_back(o.reward);
       r.terminal = o.terminal;
@@ -307,9 +314,9 @@ class Despot {
     double value = 0.0, discount = 1.0;
     for (const double reward : r.rewards) {
       value += discount * reward;
-      discount *= model_.discount();
+      discount *= model_->discount();
     }
-    if (!r.terminal) value += discount * model_.leaf_value(r.last);
+    if (!r.terminal) value += discount * model_->leaf_value(r.last);
     return value;
   }
 
@@ -322,16 +329,16 @@ class Despot {
   /// gamma^depth (std::pow's value, from a table).
   double discount_to(int depth) const {
     const auto d = static_cast<std::size_t>(depth);
-    return d < discount_pow_.size() ? discount_pow_[d] : std::pow(model_.discount(), depth);
+    return d < discount_pow_.size() ? discount_pow_[d] : std::pow(model_->discount(), depth);
   }
 
   /// One step of a rollout: the model's rollout_step() when it has one (a cheaper simulation for
   /// the lower bound only), else its step().
   StepOutcome rollout_step(State& s, std::uint64_t u, int a, Scratch& sc) const {
-    if constexpr (requires { model_.rollout_step(s, u, a, sc); }) {
-      return model_.rollout_step(s, u, a, sc);
+    if constexpr (requires { model_->rollout_step(s, u, a, sc); }) {
+      return model_->rollout_step(s, u, a, sc);
     } else {
-      return model_.step(s, u, a, sc);
+      return model_->step(s, u, a, sc);
     }
   }
 
@@ -342,14 +349,14 @@ class Despot {
     bool terminal = false;
     int t = 0;
     for (; t < remaining && !terminal; ++t) {
-      const int a = model_.default_action(s);
+      const int a = model_->default_action(s);
       const StepOutcome o = rollout_step(s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
       value += discount * o.reward;
-      discount *= model_.discount();
+      discount *= model_->discount();
       terminal = o.terminal;
     }
     rollout_steps_counted_[static_cast<std::size_t>(omp_get_thread_num())] += t;
-    if (!terminal) value += discount * model_.leaf_value(s);
+    if (!terminal) value += discount * model_->leaf_value(s);
     return value;
   }
 
@@ -368,7 +375,7 @@ class Despot {
   /// Steps every particle of node v under every action: next_states_ / outcomes_[i * A + a].
   void step_all(const std::vector<int>& parts, int depth) {
     const std::size_t n = parts.size();
-    const auto actions = static_cast<std::size_t>(model_.num_actions());
+    const auto actions = static_cast<std::size_t>(model_->num_actions());
     next_states_.resize(n * actions);
     outcomes_.resize(n * actions);
     particle_steps_ += static_cast<long long>(n * actions);
@@ -378,14 +385,14 @@ class Despot {
       const State& from = states_[static_cast<std::size_t>(p)];
       const std::uint64_t u = stream(scenario_of_[static_cast<std::size_t>(p)], depth);
       Scratch& sc = scratch(omp_get_thread_num());
-      if constexpr (requires { model_.step_actions(from, u, &next_states_[0], &outcomes_[0], sc); }) {
+      if constexpr (requires { model_->step_actions(from, u, &next_states_[0], &outcomes_[0], sc); }) {
         // The model steps all actions at once (sharing what does not depend on the action);
         // it must equal one step() per action.
-        model_.step_actions(from, u, &next_states_[i * actions], &outcomes_[i * actions], sc);
+        model_->step_actions(from, u, &next_states_[i * actions], &outcomes_[i * actions], sc);
       } else {
         for (std::size_t a = 0; a < actions; ++a) {
           next_states_[i * actions + a] = from;
-          outcomes_[i * actions + a] = model_.step(next_states_[i * actions + a], u, static_cast<int>(a), sc);
+          outcomes_[i * actions + a] = model_->step(next_states_[i * actions + a], u, static_cast<int>(a), sc);
         }
       }
     }
@@ -399,7 +406,7 @@ class Despot {
     const std::vector<int>& parts = parts_;
     const double gd = discount_to(depth);
     const std::size_t n = parts.size();
-    const int actions = model_.num_actions();
+    const int actions = model_->num_actions();
     step_all(parts, depth);
     for (int a = 0; a < actions; ++a) {
       // Group this action's particles by observation, in particle order.
@@ -519,7 +526,7 @@ class Despot {
     if (on_backup) on_backup(node.lower, node.upper);
   }
 
-  const Model& model_;
+  const Model* model_;
   DespotParams params_;
   std::uint64_t seed_ = 0;
   std::vector<VNode> vnodes_;

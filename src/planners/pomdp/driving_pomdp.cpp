@@ -1,6 +1,7 @@
 #include "planners/pomdp/driving_pomdp.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -26,9 +27,8 @@ models::VehicleAgent DrivingPomdp::other_at(std::size_t k, int step) const {
   return v;
 }
 
-bool DrivingPomdp::hits_other_vehicle(double arc, int step) const {
+bool DrivingPomdp::hits_other_vehicle(const sim::Pose& pose, int step) const {
   if (others_.empty()) return false;
-  const sim::Pose pose = vehicle_pose(arc);
   const models::Footprint ours(pose.position, sim::Vec2(std::cos(pose.heading), std::sin(pose.heading)),
                                0.5 * scenario_.vehicle.length + params_.collision_margin,
                                0.5 * scenario_.vehicle.width + params_.collision_margin);
@@ -43,6 +43,14 @@ sim::Pose DrivingPomdp::vehicle_pose(double arc) const {
   return {path_.point_at(arc), std::atan2(t.y(), t.x())};
 }
 
+const sim::Pose& DrivingPomdp::pose_of(const State& s) const {
+  if (std::bit_cast<std::uint64_t>(s.pose_arc) != std::bit_cast<std::uint64_t>(s.arc)) {
+    s.pose = vehicle_pose(s.arc);
+    s.pose_arc = s.arc;
+  }
+  return s.pose;
+}
+
 double DrivingPomdp::reward(double speed, int action, bool collided, bool goal) const {
   const double vmax = scenario_.vehicle.max_speed;
   if (collided) return params_.collision_reward * (speed * speed + 0.5);
@@ -50,9 +58,7 @@ double DrivingPomdp::reward(double speed, int action, bool collided, bool goal) 
   return (speed - vmax) / vmax + (action != 1 ? params_.action_penalty : 0.0);
 }
 
-models::VehicleSweep DrivingPomdp::sweep(double arc, double distance) const {
-  const sim::Pose start = vehicle_pose(arc);
-  const sim::Pose end = vehicle_pose(arc + distance);
+models::VehicleSweep DrivingPomdp::sweep(const sim::Pose& start, const sim::Pose& end, double distance) const {
   models::VehicleSweep v;
   v.position = start.position;
   v.heading = start.heading;
@@ -65,7 +71,7 @@ models::VehicleSweep DrivingPomdp::sweep(double arc, double distance) const {
 }
 
 bool DrivingPomdp::collides(const State& s) const {
-  const models::VehicleSweep still = sweep(s.arc, 0.0);
+  const models::VehicleSweep still = sweep(pose_of(s), pose_of(s), 0.0);
   for (const auto& p : s.pedestrians) {
     if (models::swept_contact(still, p.position, p.position, p.radius + params_.collision_margin,
                               -std::numeric_limits<double>::infinity())
@@ -85,8 +91,7 @@ void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scr
   const double period = scenario_.simulation.planner_period;
   // The world's order (one clock): pedestrians react to the vehicle as it moves now (v_t, the
   // paper's eq. 10); the vehicle's move over the same period follows in move_vehicle().
-  const sim::Pose pose = vehicle_pose(s.arc);
-  const models::VehicleAgent va = sim::vehicle_agent(veh, pose, s.speed);
+  const models::VehicleAgent va = sim::vehicle_agent(veh, pose_of(s), s.speed);
   const std::size_t n = s.pedestrians.size();
   scratch.agents.resize(n);
   scratch.starts.resize(n);
@@ -139,19 +144,23 @@ void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scr
 }
 
 StepOutcome DrivingPomdp::move_vehicle(State& s, std::uint64_t random, int action,
-                                       const std::vector<sim::Vec2>& starts) const {
+                                       const std::vector<sim::Vec2>& starts, bool observe) const {
   Rng vehicle_rng(derive_seed(random, 1));
   const auto& veh = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
   const double speed = sim::noisy_speed(
       veh, sim::commanded_speed(veh, period, s.speed, speed_action(action)), vehicle_rng);
-  const models::SweptFootprint motion(sweep(s.arc, speed * period));
+  const double distance = speed * period;
+  const sim::Pose end = vehicle_pose(s.arc + distance);
+  const models::SweptFootprint motion(sweep(pose_of(s), end, distance));
   s.speed = speed;
-  s.arc += speed * period;
+  s.arc += distance;
+  s.pose = end;
+  s.pose_arc = s.arc;
   ++s.step;
 
   StepOutcome out;
-  bool hit = speed > scenario_.simulation.collision_speed && hits_other_vehicle(s.arc, s.step);
+  bool hit = speed > scenario_.simulation.collision_speed && hits_other_vehicle(end, s.step);
   if (speed > scenario_.simulation.collision_speed) {
     for (std::size_t i = 0; i < s.pedestrians.size() && !hit; ++i) {
       const Pedestrian& p = s.pedestrians[i];
@@ -163,6 +172,7 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, std::uint64_t random, int actio
   const bool goal = !hit && at_goal(s);
   out.reward = reward(speed, action, hit, goal);
   out.terminal = hit || goal;
+  if (!observe) return out;
   // Observation hash.
   std::uint64_t h = mix64(static_cast<std::uint64_t>(models::round_half_away(s.arc / 0.5)));
   h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(speed / dv_)));
@@ -181,7 +191,7 @@ StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scrat
 
 StepOutcome DrivingPomdp::rollout_step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
   move_pedestrians(s, random, scratch, true);
-  return move_vehicle(s, random, action, scratch.starts);
+  return move_vehicle(s, random, action, scratch.starts, false);
 }
 
 void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
@@ -223,7 +233,7 @@ double DrivingPomdp::leaf_value(const State& s) const {
 }
 
 int DrivingPomdp::default_action(const State& s) const {
-  const sim::Pose pose = vehicle_pose(s.arc);
+  const sim::Pose& pose = pose_of(s);
   const sim::Vec2 axis(std::cos(pose.heading), std::sin(pose.heading));
   const double half_len = 0.5 * scenario_.vehicle.length;
   const double half_width = 0.5 * scenario_.vehicle.width;

@@ -90,6 +90,11 @@ class DrivingPomdp {
     double speed = 0.0;
     int step = 0;  ///< Planner periods since the decision: where the other vehicles are.
     std::vector<Pedestrian> pedestrians;
+    /// vehicle_pose(arc), kept by the model (pose_of()): a step needs it three times, and it is a
+    /// path lookup and an atan2. Valid while pose_arc holds arc's bits; anything that sets arc
+    /// may leave it stale.
+    mutable sim::Pose pose{};
+    mutable double pose_arc = std::numeric_limits<double>::quiet_NaN();
   };
   struct Scratch {
     models::ModelWorkspace workspace;
@@ -129,18 +134,22 @@ class DrivingPomdp {
   /// The reward of one step, for tests: speed after the step, the action, collided, at goal.
   double reward(double speed, int action, bool collided, bool at_goal) const;
   sim::Pose vehicle_pose(double arc) const;
+  /// vehicle_pose(s.arc), from the state's cache when it is for this arc.
+  const sim::Pose& pose_of(const State& s) const;
   /// A pedestrian overlaps the footprint (widened by collision_margin) now.
   bool collides(const State& s) const;
   bool at_goal(const State& s) const;
 
  private:
-  /// The footprint's motion over one period from `arc`, `distance` along the path.
-  models::VehicleSweep sweep(double arc, double distance) const;
+  /// The footprint's motion over one period from `start` to `end` (poses on the path),
+  /// `distance` apart along it.
+  models::VehicleSweep sweep(const sim::Pose& start, const sim::Pose& end, double distance) const;
   /// The two halves of a step: the pedestrians' (scratch.starts gets where they began), then the
   /// vehicle's with the collision test, reward and observation.
   void move_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout = false) const;
+  /// `observe`: compute the observation (rollouts need only the reward and the end).
   StepOutcome move_vehicle(State& s, std::uint64_t random, int action,
-                           const std::vector<sim::Vec2>& starts) const;
+                           const std::vector<sim::Vec2>& starts, bool observe = true) const;
 
   const sim::Scenario& scenario_;
   const models::MotionModel& model_;
@@ -151,7 +160,7 @@ class DrivingPomdp {
   std::vector<models::VehicleAgent> others_;  ///< At the decision's time.
   /// Other vehicle k after `step` planner periods at its velocity.
   models::VehicleAgent other_at(std::size_t k, int step) const;
-  bool hits_other_vehicle(double arc, int step) const;
+  bool hits_other_vehicle(const sim::Pose& pose, int step) const;
 };
 
 }  // namespace porca::planners

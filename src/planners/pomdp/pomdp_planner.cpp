@@ -54,10 +54,14 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
     }
   }
   const DrivingPomdp pomdp(*scenario_, *model_, *obs.path, pomdp_params_, obs.vehicles);
-  Despot<DrivingPomdp> despot(pomdp, despot_params_);
+  if (despot_) {
+    despot_->set_model(pomdp);
+  } else {
+    despot_.emplace(pomdp, despot_params_);
+  }
   DespotStats ds;
-  const int a = despot.search(particles_, rng.next(), &ds);
-  root_actions_ = despot.root_actions();
+  const int a = despot_->search(particles_, rng.next(), &ds);
+  root_actions_ = despot_->root_actions();
   stats_ = {};
   stats_.trials = ds.trials;
   stats_.nodes = ds.nodes;

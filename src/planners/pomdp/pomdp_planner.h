@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "models/motion_model.h"
@@ -42,6 +43,9 @@ class PomdpPlanner final : public sim::Planner {
   std::vector<DrivingPomdp::State> particles_;
   std::vector<Despot<DrivingPomdp>::ActionBounds> root_actions_;
   std::vector<int> nearest_ids_;  ///< The last decision's pedestrians, nearest first.
+  /// One search object for all decisions, so that its memory outlives each (it is pointed at
+  /// each decision's DrivingPomdp; a search depends on nothing of the one before).
+  std::optional<Despot<DrivingPomdp>> despot_;
 };
 
 }  // namespace porca::planners
