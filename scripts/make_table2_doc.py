@@ -83,14 +83,26 @@ def before_after(previous, name, now=None):
     return "\n".join(out)
 
 
+def capped():
+    """The rows with more contact trials than the check re-ran (the cap is 25)."""
+    counts = {}
+    for t in T:
+        if t["contacts"] > 0:
+            counts[(t["scenario"], t["planner"])] = counts.get((t["scenario"], t["planner"]), 0) + 1
+    over = [f"{p} in {s} ({n})" for (s, p), n in sorted(counts.items()) if n > 25]
+    return "" if not over else (" More trials with contacts than the cap, so 25 of them checked: " +
+                                ", ".join(over) + ".")
+
+
 def contact_check():
     if C is None:
         return "Not run for this table (scripts/verify_contacts.py)."
     summary = {k: C[k] for k in C if k not in ("trials", "disagreements", "mismatches")}
     lines = [f"`scripts/verify_contacts.py {D}` re-ran trials with traces and re-played each trace with",
-             "independent geometry (scripts/check_trace_contacts.py): the trials that counted a contact or",
-             "came within 5 cm of a pedestrian (at most 25 per scenario and planner in this run:",
-             "`--max-per-row 25`), and a seeded sample of 3 more per row. Its summary (`contact_check.json`):", "",
+             "independent geometry (scripts/check_trace_contacts.py): the trials that counted a contact, then",
+             "those that came within 5 cm of a pedestrian (at most 25 per scenario and planner together,",
+             "contacts first: `--max-per-row 25`), and a seeded sample of 3 more per row." + capped() +
+             " Its summary (`contact_check.json`):", "",
              "```", json.dumps(summary, indent=1), "```"]
     bad = C.get("disagreements") or C.get("mismatches")
     lines.append("")
@@ -155,13 +167,18 @@ NOW_NOTE = ("" if B is None else
 wall = M.get("wall_time_s_this_invocation", 0)
 trial_wall = sum(t["wall_time_s"] for t in T)
 pomdp_wall = sum(t["wall_time_s"] for t in T if t["planner"].startswith("pomdp"))
+# A resumed run's manifest times only its last invocation: estimate from the trials' own times.
+share = f"{100*pomdp_wall/max(trial_wall, 1e-9):.0f} % of them POMDP trials"
+WALL_TEXT = (f"**{wall/60:.1f} minutes** wall time ({trial_wall/60:.1f} trial-minutes, {share})"
+             if not M.get("resumed") else
+             f"about **{trial_wall/60/M['threads']:.0f} minutes** wall time ({trial_wall/60:.1f} "
+             f"trial-minutes over the {M['threads']} threads, {share}; the run was resumed, and the "
+             f"manifest times and names the version of its last invocation, {wall/60:.1f} minutes)")
 doc = f"""# Table II: driving among pedestrians, beside the paper's
 
 {command()} (3 scenarios x 5 planners x 300 trials, seed 1), committed in
 `results/table2/` ({FILES}). Version {M['version']}, {M['compiler']},
-{M['threads']} threads on {M['host']} (2 cores): **{wall/60:.1f} minutes** wall time
-({trial_wall/60:.1f} trial-minutes, {100*pomdp_wall/max(trial_wall, 1e-9):.0f} % of them POMDP
-trials). The POMDP planners search {budget()}; the paper's is K = 100 in 0.3 s of wall clock
+{M['threads']} threads on {M['host']} (2 cores): {WALL_TEXT}. The POMDP planners search {budget()}; the paper's is K = 100 in 0.3 s of wall clock
 (docs/PERFORMANCE.md compares the two). Const-Speed drove at POMDP-PORCA's mean
 speed: {', '.join(f'{k} {x:.3f} m/s' for k, x in M['const_speed_speeds'].items())}.
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Checks a benchmark's contact counts against independent replays of its traces.
 
-From BENCH_DIR/trials.jsonl it takes every trial that counted a contact, every near miss
-(min_clearance_m below --near, default 0.05 m: where a missed overlap would hide), and --sample
+From BENCH_DIR/trials.jsonl it takes every trial that counted a contact, then every near miss
+(min_clearance_m below --near, default 0.05 m: where a missed overlap would hide), together at
+most --max-per-row per scenario and planner (contacts first), and --sample
 more trials per scenario and planner (seeded choice), re-runs each with `porca run --trace`
 (the trial's seed, and Const-Speed's recorded speed), checks that the re-run reproduces the
 trial's line (contacts, collisions, min_clearance_m), and re-plays the trace with
@@ -46,7 +47,9 @@ def main():
     chosen = []
     for key in sorted(rows):
         trials = sorted(rows[key], key=lambda t: t["trial"])
-        flagged = [t for t in trials if t["contacts"] > 0 or (t["min_clearance_m"] is not None and t["min_clearance_m"] < a.near)]
+        # Trials that counted a contact first, then near misses: the cap must not drop a contact.
+        flagged = [t for t in trials if t["contacts"] > 0] + \
+            [t for t in trials if t["contacts"] == 0 and t["min_clearance_m"] is not None and t["min_clearance_m"] < a.near]
         rest = [t for t in trials if t not in flagged]
         pick = flagged[: a.max_per_row] + rng.sample(rest, min(a.sample, len(rest)))
         chosen += [(key, t, "flagged" if t in flagged else "sample") for t in pick]
@@ -60,8 +63,9 @@ def main():
                "--trace", trace]
         if planner == "const-speed" and t.get("const_speed") is not None:
             cmd += ["--speed", repr(t["const_speed"])]
-        for k, v in params.items():
-            cmd += ["--param", f"{k}={v}"]
+        for k, v in params.items():  # `porca run` rejects a --param for another planner
+            if k.startswith(planner + "."):
+                cmd += ["--param", f"{k}={v}"]
         out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
         same = all(out[k] == t[k] for k in ("contacts", "collisions", "reached_goal", "travel_time_s")) and \
             out["min_clearance_m"] == t["min_clearance_m"]

@@ -15,19 +15,22 @@ namespace {
 using sim::above;
 using sim::in;
 
-/// The driving planners' search: K = 30 scenarios and 50 trials per decision, fixed so that
-/// results are bit-identical per seed at any thread count. The paper's K = 100 in 0.3 s of wall
-/// clock is `scenarios=100 trials=0`. K = 100 with 100 trials and 3-step rollouts (pedestrians
-/// beyond 3 m walking by Pref-Vel in them) was tried as the default and withdrawn: POMDP-Pref-Vel
-/// then stays put in front of the stationary crowd in a quarter of the trials (docs/PERFORMANCE.md).
+/// The driving planners' search at the paper's K = 100 scenarios, with a fixed 100 trials per
+/// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
+/// any thread count; `trials=0` searches for time_per_move instead. Rollouts keep their 6 steps;
+/// in them (the lower bound only: the tree keeps the full model) pedestrians farther than 1 m
+/// from the footprint walk by Pref-Vel. Against the paper's budget at 100 trials per scenario
+/// every interval overlaps (docs/PERFORMANCE.md). Tried and withdrawn before: 3-step rollouts
+/// with 3 m, under which POMDP-Pref-Vel stood still from the start before the stationary crowd.
 PomdpConfig pomdp_defaults(std::string motion_model) {
   PomdpConfig c;
-  c.despot.scenarios = 30;
-  c.despot.max_trials = 50;
+  c.despot.scenarios = 100;
+  c.despot.max_trials = 100;
   c.despot.time_per_move = 0.3;
   c.despot.max_depth = 90;
   c.despot.rollout_depth = 6;
   c.despot.continue_rollouts = true;  // a PORCA step costs far more than a state copy
+  c.pomdp.rollout_model_range = 1.0;
   c.motion_model = std::move(motion_model);
   return c;
 }

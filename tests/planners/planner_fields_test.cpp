@@ -108,7 +108,7 @@ TEST(PlannerFields, InfinityIsAllowedWhereTheTableSaysSo) {
   p.add("pomdp-porca.rollout_model_range=inf");
   const auto c = planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {});
   EXPECT_TRUE(std::isinf(c.pomdp.rollout_model_range));
-  EXPECT_TRUE(std::isinf(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range));
+  EXPECT_EQ(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range, 1.0);
   planners::PlannerParams q;
   q.add("reactive.d_near=inf");
   EXPECT_THROW(planners::read_params(planners::reactive_fields(), "reactive", q, {}), InputError);

@@ -69,10 +69,12 @@ struct DrivingPomdpParams {
   /// m, > 0 or infinity: in rollouts (the lower bound only; the tree always uses the full model),
   /// pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
-  /// Infinity (the default): rollouts use the full model, the exact DESPOT lower bound. A finite
-  /// range is an approximation: 3 m made plaza and oncoming decisions about 2x faster, not the
-  /// stationary crowd's, and kept every Table II interval at 300 trials (docs/PERFORMANCE.md); 3 m
-  /// covers PORCA's responsibility ramp (1.5 m) with room to spare.
+  /// Infinity (this struct's default): rollouts use the full model, the exact DESPOT lower bound.
+  /// A finite range is an approximation; the POMDP planners' default is 1 m (planner_fields.cpp):
+  /// with 6-step rollouts at K = 100 / 100 it made plaza decisions about 2.8x faster and matched
+  /// the paper's budget within every 95 % interval (docs/PERFORMANCE.md). Trade-off: the smaller,
+  /// the cheaper the rollouts and the more of PORCA's 1.5 m responsibility ramp they leave out
+  /// (the tree keeps it); 3 m covers the ramp and is 1.2x faster than exact.
   double rollout_model_range = std::numeric_limits<double>::infinity();
 };
 
