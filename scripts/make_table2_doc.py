@@ -83,14 +83,14 @@ def before_after(previous, name, now=None):
     return "\n".join(out)
 
 
-def capped():
-    """The rows with more contact trials than the check re-ran (the cap is 25)."""
+def capped(cap):
+    """The rows with more contact trials than the check re-ran."""
     counts = {}
     for t in T:
         if t["contacts"] > 0:
             counts[(t["scenario"], t["planner"])] = counts.get((t["scenario"], t["planner"]), 0) + 1
-    over = [f"{p} in {s} ({n})" for (s, p), n in sorted(counts.items()) if n > 25]
-    return "" if not over else (" More trials with contacts than the cap, so 25 of them checked: " +
+    over = [f"{p} in {s} ({n})" for (s, p), n in sorted(counts.items()) if n > cap]
+    return "" if not over else (f" More trials with contacts than the cap, so {cap} of them checked: " +
                                 ", ".join(over) + ".")
 
 
@@ -100,8 +100,9 @@ def contact_check():
     summary = {k: C[k] for k in C if k not in ("trials", "disagreements", "mismatches")}
     lines = [f"`scripts/verify_contacts.py {D}` re-ran trials with traces and re-played each trace with",
              "independent geometry (scripts/check_trace_contacts.py): the trials that counted a contact, then",
-             "those that came within 5 cm of a pedestrian (at most 25 per scenario and planner together,",
-             "contacts first: `--max-per-row 25`), and a seeded sample of 3 more per row." + capped() +
+             f"those that came within {100 * C['near_m']:.0f} cm of a pedestrian (at most {C['max_per_row']} per scenario and planner together,",
+             f"contacts first: `--max-per-row {C['max_per_row']}`), and a seeded sample of {C['sample']} more per row." +
+             capped(C["max_per_row"]) +
              " Its summary (`contact_check.json`):", "",
              "```", json.dumps(summary, indent=1), "```"]
     bad = C.get("disagreements") or C.get("mismatches")

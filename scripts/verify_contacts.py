@@ -80,6 +80,9 @@ def main():
         results = list(ex.map(run, chosen))
     report = {
         "bench_dir": a.bench_dir,
+        "max_per_row": a.max_per_row,
+        "sample": a.sample,
+        "near_m": a.near,
         "checked": len(results),
         "with_contacts": sum(r["contacts"] > 0 for r in results),
         "contacts": sum(r["contacts"] for r in results),
