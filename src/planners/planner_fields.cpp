@@ -30,6 +30,9 @@ PomdpConfig pomdp_defaults(std::string motion_model) {
   c.despot.max_depth = 90;
   c.despot.rollout_depth = 6;
   c.despot.continue_rollouts = true;  // a PORCA step costs far more than a state copy
+  // With threads > 1: a rollout costs tens of microseconds, a fork a few, so even the three
+  // rollouts of a one-particle node's expansion (most nodes below the root) are shared.
+  c.despot.parallel_min_particles = 2;
   c.pomdp.rollout_model_range = 1.0;
   c.motion_model = std::move(motion_model);
   return c;
@@ -52,7 +55,9 @@ sim::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model)
       F::number("lambda", "", in(0.0, 100.0), [](auto& c) -> auto& { return c.despot.lambda; },
                 "regularisation per belief node"),
       F::integer("threads", in(1.0, 64.0), [](auto& c) -> auto& { return c.despot.threads; },
-                 "OpenMP threads inside one search (the same tree and action at any count)"),
+                 "OpenMP threads inside one search (the same tree and action at any count); for a single run "
+                 "on idle cores: the search forks for every expansion, so trials run side by side by bench "
+                 "--threads should keep 1"),
       F::integer("max_pedestrians", in(0.0, 100.0), [](auto& c) -> auto& { return c.pomdp.max_pedestrians; },
                  "the nearest this many pedestrians are in the POMDP's state (the paper's n)"),
       F::number("range", "m", above(0.0, 100.0), [](auto& c) -> auto& { return c.pomdp.range; },

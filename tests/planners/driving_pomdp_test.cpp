@@ -8,6 +8,7 @@
 
 #include "models/model_registry.h"
 #include "planners/pomdp/driving_pomdp.h"
+#include "planners/trial_setup.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
 #include "sim_test_util.h"
@@ -257,6 +258,34 @@ TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
   const sim::Vec2 goal = s.goals[0];
   const sim::Vec2 expected = (goal - st.pedestrians[1].position).normalized() * 1.2;
   EXPECT_NEAR((s3.pedestrians[1].velocity - expected).norm(), 0.0, 1e-12);
+}
+
+TEST(PomdpPlanner, TwoThreadsDecideExactlyAsOne) {
+  // Threads share an expansion's rollouts (most new nodes hold one particle); every bound is
+  // summed in particle order, so a trial's every decision, trace line and result is the same.
+  json crowd = json::parse(R"({"noise": 0.05, "pedestrians": [
+    {"position": [2.6, 0.9], "velocity": [-0.8, 0.0], "intention": 0},
+    {"position": [3.2, -1.4], "velocity": [0.0, 0.9], "intention": 1},
+    {"position": [4.8, -0.3], "intention": "stop"},
+    {"position": [7.0, 0.6], "velocity": [-0.5, -0.2], "intention": 0},
+    {"position": [6.0, 2.5], "velocity": [-0.6, -0.6], "intention": 0}]})");
+  crowd["model"] = "porca";
+  json spec = corridor_json(crowd);
+  spec["simulation"]["time_limit"] = 3.0;  // nine decisions, among the pedestrians
+  const sim::ScenarioPtr scenario = sim::compile(scenario_from(spec));
+  const auto run = [&](int threads) {
+    planners::PlannerParams params;
+    params.add("pomdp-porca.scenarios=20");
+    params.add("pomdp-porca.trials=20");
+    params.add("pomdp-porca.threads=" + std::to_string(threads));
+    std::string trace;
+    const sim::TrialResult r = planners::run_named_trial(scenario, "pomdp-porca", params, 7, &trace);
+    return std::make_pair(r.to_json(false).dump(), trace);
+  };
+  const auto one = run(1), two = run(2);
+  EXPECT_EQ(one.first, two.first);
+  EXPECT_EQ(one.second, two.second);
+  EXPECT_GT(one.second.size(), 1000u);  // a trace with its decisions was written
 }
 
 }  // namespace

@@ -43,6 +43,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -72,8 +73,10 @@ struct DespotParams {
   /// rollout_depth rewards of memory per particle: it pays when a model step costs much more
   /// than copying a state (the driving POMDP: about 30% fewer steps), not for RockSample.
   bool continue_rollouts = false;
-  /// With threads > 1, loops over fewer particles than this stay on one thread: most nodes below
-  /// the root hold a handful of particles, and forking for them costs more than it saves.
+  /// With threads > 1, loops over fewer particles than this stay on one thread (an expansion's
+  /// step of its node's particles; its rollouts, counted over all its new nodes). Forking costs a
+  /// few microseconds: a model whose steps cost nanoseconds (RockSample) needs many particles to
+  /// pay for it, the driving POMDP's rollouts (tens of microseconds each) only two.
   int parallel_min_particles = 8;
 };
 
@@ -240,44 +243,58 @@ class Despot {
     }
     root.weight = 1.0;
     vnodes_.push_back(std::move(root));
-    init_bounds(0);
+    const int root_index = 0;
+    init_bounds(std::span<const int>(&root_index, 1));
   }
 
-  /// l0 and u0 of a new belief node from its particles (rollouts in parallel).
-  void init_bounds(int v) {
-    VNode& node = vnodes_[static_cast<std::size_t>(v)];
-    if (node.terminal) {  // nothing follows a terminal step
-      node.default_lower = node.lower = node.upper = 0.0;
-      return;
+  /// l0 and u0 of new belief nodes from their particles. One loop over every particle of every
+  /// node, so that threads share an expansion's rollouts: below the root most new nodes hold a
+  /// single particle, and a loop per node would never fork. Each node's sums are then formed in
+  /// its particle order, so the bounds do not depend on the thread count or the schedule.
+  void init_bounds(std::span<const int> nodes) {
+    bound_jobs_.clear();
+    for (const int v : nodes) {
+      VNode& node = vnodes_[static_cast<std::size_t>(v)];
+      if (node.terminal) continue;  // nothing follows a terminal step
+      for (const int p : node.particles) bound_jobs_.push_back({v, p, 0.0, 0.0});
     }
-    const std::size_t n = node.particles.size();
-    rollout_value_.assign(n, 0.0);
-    upper_value_.assign(n, 0.0);
-    const double gd = discount_to(node.depth);
-    const int remaining = std::max(0, std::min(params_.rollout_depth, params_.max_depth - node.depth));
-    const std::vector<int>& parts = node.particles;
-    const int depth = node.depth;
-    const bool at_limit = node.depth >= params_.max_depth;
-#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (parallel(n))
-    for (std::size_t i = 0; i < n; ++i) {
-      const int p = parts[i];
-      const double value = rollout(p, depth, remaining, scratch(omp_get_thread_num()));
-      const double w = weight_of_[static_cast<std::size_t>(p)];
-      rollout_value_[i] = w * gd * value;
-      upper_value_[i] = w * gd * model_->upper_bound(states_[static_cast<std::size_t>(p)]);
+    const auto bound = [this](BoundJob& job, Scratch& sc) {
+      const VNode& node = vnodes_[static_cast<std::size_t>(job.node)];
+      const int remaining = std::max(0, std::min(params_.rollout_depth, params_.max_depth - node.depth));
+      const double value = rollout(job.particle, node.depth, remaining, sc);
+      const double w = weight_of_[static_cast<std::size_t>(job.particle)] * discount_to(node.depth);
+      job.lower = w * value;
+      job.upper = w * model_->upper_bound(states_[static_cast<std::size_t>(job.particle)]);
+    };
+    const std::size_t n = bound_jobs_.size();
+    if (parallel(n)) {
+      // Dynamic: the jobs differ in cost (a continued rollout simulates one step, a fresh one up
+      // to rollout_depth), and with a handful of them a static split leaves one thread idle.
+#pragma omp parallel for num_threads(params_.threads) schedule(dynamic, 1)
+      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], scratch(omp_get_thread_num()));
+    } else {  // without OpenMP's loop: its per-iteration cost shows in cheap models (RockSample)
+      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], scratch(0));
     }
     for (auto& c : rollout_steps_counted_) {
       rollout_steps_ += c;
       c = 0;
     }
-    double lower = 0.0, upper = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      lower += rollout_value_[i];
-      upper += upper_value_[i];
+    std::size_t j = 0;
+    for (const int v : nodes) {
+      VNode& node = vnodes_[static_cast<std::size_t>(v)];
+      if (node.terminal) {
+        node.default_lower = node.lower = node.upper = 0.0;
+        continue;
+      }
+      double lower = 0.0, upper = 0.0;
+      for (std::size_t i = 0; i < node.particles.size(); ++i, ++j) {
+        lower += bound_jobs_[j].lower;
+        upper += bound_jobs_[j].upper;
+      }
+      node.default_lower = lower;
+      node.lower = lower;
+      node.upper = node.depth >= params_.max_depth ? lower : std::max(upper, lower);
     }
-    node.default_lower = lower;
-    node.lower = lower;
-    node.upper = at_limit || node.terminal ? lower : std::max(upper, lower);
   }
 
   /// The default policy's discounted return from particle p (at `depth`) over `remaining` steps,
@@ -448,10 +465,15 @@ class Despot {
       vnodes_[static_cast<std::size_t>(v)].children.push_back(qi);
     }
     // Bounds of the new nodes (their rollouts), once every action's particles are placed.
+    new_nodes_.clear();
+    for (const int qi : vnodes_[static_cast<std::size_t>(v)].children) {
+      const auto& children = qnodes_[static_cast<std::size_t>(qi)].children;
+      new_nodes_.insert(new_nodes_.end(), children.begin(), children.end());
+    }
+    init_bounds(new_nodes_);
     for (const int qi : vnodes_[static_cast<std::size_t>(v)].children) {
       double lower = qnodes_[static_cast<std::size_t>(qi)].reward, upper = lower;
-      for (const int c : qnodes_[static_cast<std::size_t>(qi)].children) {  // init_bounds adds no node
-        init_bounds(c);
+      for (const int c : qnodes_[static_cast<std::size_t>(qi)].children) {
         lower += vnodes_[static_cast<std::size_t>(c)].lower;
         upper += vnodes_[static_cast<std::size_t>(c)].upper;
         max_depth_seen_ = std::max(max_depth_seen_, vnodes_[static_cast<std::size_t>(c)].depth);
@@ -538,7 +560,13 @@ class Despot {
   std::vector<Scratch> scratch_;
   std::vector<State> next_states_;
   std::vector<StepOutcome> outcomes_;
-  std::vector<double> rollout_value_, upper_value_;
+  /// init_bounds()'s work: one particle of one new node, and its weighted bounds.
+  struct BoundJob {
+    int node, particle;
+    double lower, upper;
+  };
+  std::vector<BoundJob> bound_jobs_;
+  std::vector<int> new_nodes_;  ///< expand()'s new belief nodes, in creation order.
   std::vector<double> discount_pow_;
   std::vector<int> parts_;  ///< expand()'s copy of the node's particles.
   /// Observation -> child node of one action node, rebuilt per action of an expansion: open
