@@ -43,7 +43,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -243,18 +242,18 @@ class Despot {
     }
     root.weight = 1.0;
     vnodes_.push_back(std::move(root));
-    const int root_index = 0;
-    init_bounds(std::span<const int>(&root_index, 1));
+    init_bounds(0, 1);
   }
 
-  /// l0 and u0 of new belief nodes from their particles. One loop over every particle of every
-  /// node, so that threads share an expansion's rollouts: below the root most new nodes hold a
-  /// single particle, and a loop per node would never fork. Each node's sums are then formed in
-  /// its particle order, so the bounds do not depend on the thread count or the schedule.
-  void init_bounds(std::span<const int> nodes) {
+  /// l0 and u0 of the new belief nodes [first, last) (an expansion's are consecutive) from their
+  /// particles. One loop over every particle of every node, so that threads share an expansion's
+  /// rollouts: below the root most new nodes hold a single particle, and a loop per node would
+  /// never fork. Each node's sums are then formed in its particle order, so the bounds do not
+  /// depend on the thread count or the schedule.
+  void init_bounds(int first, int last) {
     bound_jobs_.clear();
-    for (const int v : nodes) {
-      VNode& node = vnodes_[static_cast<std::size_t>(v)];
+    for (int v = first; v < last; ++v) {
+      const VNode& node = vnodes_[static_cast<std::size_t>(v)];
       if (node.terminal) continue;  // nothing follows a terminal step
       for (const int p : node.particles) bound_jobs_.push_back({v, p, 0.0, 0.0});
     }
@@ -280,7 +279,7 @@ class Despot {
       c = 0;
     }
     std::size_t j = 0;
-    for (const int v : nodes) {
+    for (int v = first; v < last; ++v) {
       VNode& node = vnodes_[static_cast<std::size_t>(v)];
       if (node.terminal) {
         node.default_lower = node.lower = node.upper = 0.0;
@@ -425,6 +424,7 @@ class Despot {
     const std::size_t n = parts.size();
     const int actions = model_->num_actions();
     step_all(parts, depth);
+    const int first_new = static_cast<int>(vnodes_.size());  // the children are pushed from here on
     for (int a = 0; a < actions; ++a) {
       // Group this action's particles by observation, in particle order.
       QNode q;
@@ -465,12 +465,7 @@ class Despot {
       vnodes_[static_cast<std::size_t>(v)].children.push_back(qi);
     }
     // Bounds of the new nodes (their rollouts), once every action's particles are placed.
-    new_nodes_.clear();
-    for (const int qi : vnodes_[static_cast<std::size_t>(v)].children) {
-      const auto& children = qnodes_[static_cast<std::size_t>(qi)].children;
-      new_nodes_.insert(new_nodes_.end(), children.begin(), children.end());
-    }
-    init_bounds(new_nodes_);
+    init_bounds(first_new, static_cast<int>(vnodes_.size()));
     for (const int qi : vnodes_[static_cast<std::size_t>(v)].children) {
       double lower = qnodes_[static_cast<std::size_t>(qi)].reward, upper = lower;
       for (const int c : qnodes_[static_cast<std::size_t>(qi)].children) {
@@ -566,7 +561,6 @@ class Despot {
     double lower, upper;
   };
   std::vector<BoundJob> bound_jobs_;
-  std::vector<int> new_nodes_;  ///< expand()'s new belief nodes, in creation order.
   std::vector<double> discount_pow_;
   std::vector<int> parts_;  ///< expand()'s copy of the node's particles.
   /// Observation -> child node of one action node, rebuilt per action of an expansion: open
