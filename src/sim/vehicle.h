@@ -33,6 +33,12 @@ inline double noisy_speed(const VehicleSpec& spec, double commanded, Rng& rng) {
   const double noise = spec.control_noise > 0 ? rng.normal(0.0, spec.control_noise) : 0.0;
   return std::clamp(commanded + noise, 0.0, spec.max_speed);
 }
+/// The same with the unit normal already drawn (rng.normal() of the stream above; unused without
+/// control noise): the POMDP draws a step's normals once for all the states that share its stream.
+inline double noisy_speed(const VehicleSpec& spec, double commanded, double unit_normal) {
+  const double noise = spec.control_noise > 0 ? 0.0 + spec.control_noise * unit_normal : 0.0;
+  return std::clamp(commanded + noise, 0.0, spec.max_speed);
+}
 
 /// The speed over the next planner period after `command`.
 inline double next_speed(const VehicleSpec& spec, double period, double speed,

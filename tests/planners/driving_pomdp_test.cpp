@@ -1,5 +1,6 @@
 // The driving POMDP against the world it plans for: one clock (the same order of reactions and
 // moves), the same collision test, the same vehicle noise.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -130,6 +131,54 @@ TEST(DrivingPomdp, MaintainIsNoisyToo) {
   }
   EXPECT_NEAR(sum / n, 0.0, 0.005);
   EXPECT_NEAR(std::sqrt(sum_sq / n), 0.05, 0.005);
+}
+
+TEST(StepNoise, LookupsAreTheDrawsThemselves) {
+  // Three times as many stream values as slots, visited in a scrambled order with repeats, and a
+  // change of crowd size in the middle: every lookup must be the stream's own draws.
+  planners::StepNoise noise;
+  Rng order(7);
+  const std::size_t values = 3 * planners::StepNoise::kSlots;
+  for (int k = 0; k < 20000; ++k) {
+    const std::uint64_t random = derive_seed(11, order.below(values));
+    const std::size_t n = k < 10000 ? 20 : 3;
+    const planners::StepNoise::Normals z = noise.get(random, n);
+    ASSERT_EQ(z.pedestrians.size(), 2 * n);
+    Rng crowd(derive_seed(random, 2));
+    for (std::size_t i = 0; i < 2 * n; ++i) ASSERT_EQ(z.pedestrians[i], crowd.normal()) << k << " " << i;
+    Rng vehicle(derive_seed(random, 1));
+    ASSERT_EQ(z.vehicle, vehicle.normal()) << k;
+  }
+}
+
+TEST(DrivingPomdp, PedestrianNoiseIsTheStreamsNormalsYThenX) {
+  // The noise is added after the model's move: the noisy and the noise-free step differ by
+  // sigma x (second normal, first normal) of each pedestrian's pair, at the preferred speed
+  // sigma = pedestrian_noise. (y first: the order of the draws when they were made in place.)
+  const sim::Scenario s = sparse_scene("porca");
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams noisy;
+  noisy.pedestrian_noise = 0.1;
+  planners::DrivingPomdpParams clean = noisy;
+  clean.pedestrian_noise = 0.0;
+  const planners::DrivingPomdp a(s, *model, path, noisy), b(s, *model, path, clean);
+  planners::DrivingPomdp::State st;
+  st.speed = 0.5;
+  st.pedestrians = {{{6.0, 3.0}, {-1.2, 0}, 1.0, 0.3, 0}, {{9.0, -3.0}, {0, 1.2}, 1.0, 0.3, 1}};
+  for (const std::uint64_t random : {3ULL, 99ULL, 123456789ULL}) {
+    planners::DrivingPomdp::Scratch sa, sb;
+    auto x = st, y = st;
+    a.step(x, random, 1, sa);
+    b.step(y, random, 1, sb);
+    Rng crowd(derive_seed(random, 2));
+    for (std::size_t i = 0; i < st.pedestrians.size(); ++i) {
+      const double first = crowd.normal(), second = crowd.normal();
+      const double sigma = 0.1 * std::max(0.2, std::min(1.0, y.pedestrians[i].velocity.norm() / 1.2));
+      EXPECT_NEAR(x.pedestrians[i].position.x() - y.pedestrians[i].position.x(), sigma * second, 1e-12);
+      EXPECT_NEAR(x.pedestrians[i].position.y() - y.pedestrians[i].position.y(), sigma * first, 1e-12);
+    }
+  }
 }
 
 TEST(DrivingPomdp, ACrossingBetweenStepEndsIsACollision) {

@@ -84,9 +84,9 @@ bool DrivingPomdp::collides(const State& s) const {
 
 bool DrivingPomdp::at_goal(const State& s) const { return s.arc >= goal_arc_; }
 
-void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const {
-  // Its own stream, so that the pedestrians' noise does not depend on the action taken.
-  Rng crowd_rng(derive_seed(random, 2));
+void DrivingPomdp::move_pedestrians(State& s, std::span<const double> normals, Scratch& scratch,
+                                   bool rollout) const {
+  // The pedestrians' noise has its own stream (StepNoise), so it does not depend on the action.
   const auto& veh = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
   // The world's order (one clock): pedestrians react to the vehicle as it moves now (v_t, the
@@ -138,18 +138,19 @@ void DrivingPomdp::move_pedestrians(State& s, std::uint64_t random, Scratch& scr
       // Walkers are less predictable than people standing still.
       const double sigma = params_.pedestrian_noise *
                            std::max(0.2, std::min(1.0, p.velocity.norm() / params_.pref_speed));
-      p.position += sim::Vec2(crowd_rng.normal(0.0, sigma), crowd_rng.normal(0.0, sigma));
+      // y takes the first of the pair: the order the draws had when they were made in place
+      // (GCC evaluated Vec2(normal(), normal())'s arguments right to left), kept for the numbers.
+      p.position += sim::Vec2(0.0 + sigma * normals[2 * i + 1], 0.0 + sigma * normals[2 * i]);
     }
   }
 }
 
-StepOutcome DrivingPomdp::move_vehicle(State& s, std::uint64_t random, int action,
+StepOutcome DrivingPomdp::move_vehicle(State& s, double vehicle_normal, int action,
                                        const std::vector<sim::Vec2>& starts, bool observe) const {
-  Rng vehicle_rng(derive_seed(random, 1));
   const auto& veh = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
   const double speed = sim::noisy_speed(
-      veh, sim::commanded_speed(veh, period, s.speed, speed_action(action)), vehicle_rng);
+      veh, sim::commanded_speed(veh, period, s.speed, speed_action(action)), vehicle_normal);
   const double distance = speed * period;
   const sim::Pose end = vehicle_pose(s.arc + distance);
   const models::SweptFootprint motion(sweep(pose_of(s), end, distance));
@@ -185,22 +186,25 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, std::uint64_t random, int actio
 }
 
 StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
-  move_pedestrians(s, random, scratch);
-  return move_vehicle(s, random, action, scratch.starts);
+  const StepNoise::Normals z = scratch.noise.get(random, s.pedestrians.size());
+  move_pedestrians(s, z.pedestrians, scratch);
+  return move_vehicle(s, z.vehicle, action, scratch.starts);
 }
 
 StepOutcome DrivingPomdp::rollout_step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
-  move_pedestrians(s, random, scratch, true);
-  return move_vehicle(s, random, action, scratch.starts, false);
+  const StepNoise::Normals z = scratch.noise.get(random, s.pedestrians.size());
+  move_pedestrians(s, z.pedestrians, scratch, true);
+  return move_vehicle(s, z.vehicle, action, scratch.starts, false);
 }
 
 void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                                 Scratch& scratch) const {
+  const StepNoise::Normals z = scratch.noise.get(random, s.pedestrians.size());
   next[0] = s;
-  move_pedestrians(next[0], random, scratch);
+  move_pedestrians(next[0], z.pedestrians, scratch);
   for (int a = num_actions() - 1; a >= 0; --a) {
     if (a > 0) next[a] = next[0];
-    out[a] = move_vehicle(next[a], random, a, scratch.starts);
+    out[a] = move_vehicle(next[a], z.vehicle, a, scratch.starts);
   }
 }
 

@@ -19,11 +19,13 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "models/motion_model.h"
 #include "models/swept_contact.h"
 #include "planners/pomdp/despot.h"
+#include "planners/pomdp/step_noise.h"
 #include "sim/path.h"
 #include "sim/planner_interface.h"
 #include "sim/scenario.h"
@@ -105,6 +107,7 @@ class DrivingPomdp {
     std::vector<sim::Vec2> starts;  ///< Pedestrians' positions at the step's start.
     std::vector<unsigned char> simulated;  ///< Rollouts: which pedestrians the model moves.
     std::vector<models::VehicleAgent> vehicles;  ///< Ours, then the other vehicles, this step.
+    StepNoise noise;  ///< The steps' normals by stream value.
   };
   /// m/s: the pedestrians' speed limit inside the POMDP (models::Agent's default).
   static constexpr double kPedestrianMaxSpeed = 1.5;
@@ -148,9 +151,10 @@ class DrivingPomdp {
   models::VehicleSweep sweep(const sim::Pose& start, const sim::Pose& end, double distance) const;
   /// The two halves of a step: the pedestrians' (scratch.starts gets where they began), then the
   /// vehicle's with the collision test, reward and observation.
-  void move_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout = false) const;
+  void move_pedestrians(State& s, std::span<const double> normals, Scratch& scratch,
+                        bool rollout = false) const;
   /// `observe`: compute the observation (rollouts need only the reward and the end).
-  StepOutcome move_vehicle(State& s, std::uint64_t random, int action,
+  StepOutcome move_vehicle(State& s, double vehicle_normal, int action,
                            const std::vector<sim::Vec2>& starts, bool observe = true) const;
 
   const sim::Scenario& scenario_;
