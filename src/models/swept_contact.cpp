@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "models/vehicle_footprint.h"
 
@@ -98,6 +99,29 @@ Minimum golden_minimum(const Clearance& g, double a, double b, double ga, double
   return best;
 }
 
+/// m: what the chord test (SweptFootprint::stays_clear) keeps between the disc and the footprint,
+/// far above the rounding of the poses and of g's evaluations (about 1e-15 m).
+constexpr double kClearMargin = 1e-6;
+
+/// The segment from a to b misses the box [-hx, hx] x [-hy, hy] (the slab test).
+bool segment_misses_box(const Vec2& a, const Vec2& b, double hx, double hy) {
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    const double h = k == 0 ? hx : hy;
+    const double from = a[k], d = b[k] - a[k];
+    if (d == 0.0) {
+      if (std::fabs(from) > h) return true;
+      continue;
+    }
+    double f0 = (-h - from) / d, f1 = (h - from) / d;
+    if (f0 > f1) std::swap(f0, f1);
+    lo = std::max(lo, f0);
+    hi = std::min(hi, f1);
+    if (lo > hi) return true;
+  }
+  return false;
+}
+
 /// The first moment of overlap between `clear` (g >= 0) and `inside` (g < 0).
 double first_overlap_between(const Clearance& g, double clear, double inside) {
   for (int k = 0; k < kBisections; ++k) {
@@ -144,6 +168,29 @@ void SweptFootprint::pose(double t, Vec2& centre, Vec2& axis) const {
   axis = Vec2(std::cos(h), std::sin(h));
 }
 
+bool SweptFootprint::stays_clear(const Vec2& start, const Vec2& end, double radius) const {
+  // The disc's centre in the footprint's frame, q(t), at the step's two ends.
+  const auto in_frame = [](const Vec2& p, const Vec2& centre, const Vec2& axis) {
+    const Vec2 d = p - centre;
+    return Vec2(dot(d, axis), dot(d, perp(axis)));
+  };
+  const Vec2 q0 = in_frame(start, centre0_, axis0_), q1 = in_frame(end, centre1_, axis1_);
+  // q leaves its chord by at most T^2/8 max|q''|. In the frame turning at w = turn/T, with the
+  // centre on its arc at v = distance/T (|c''| = v|w|) and the disc at constant velocity:
+  // q'' = R^T w'' - 2 w J R^T w' - w^2 q, so T^2 |q''| <= d th + 2 th (|delta| + d) + th^2 rho,
+  // th = |turn|, d = distance, rho a bound on |q|. Zero while driving straight: q is a line.
+  double bend = 0.0;
+  if (!straight_) {
+    const double th = std::fabs(v_.turn), d = v_.distance, moved = (end - start).norm();
+    const double rho = (start - v_.position).norm() + moved + d;
+    bend = 0.125 * (d * th + 2.0 * th * (moved + d) + th * th * rho);
+  }
+  // Outside the box widened by radius + bend + margin, the chord keeps q outside the box widened
+  // by radius + margin, which holds the disc's whole reach: g(t) > margin at every t.
+  const double widen = radius + bend + kClearMargin;
+  return segment_misses_box(q0, q1, v_.half_length + widen, v_.half_width + widen);
+}
+
 SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const Vec2& end,
                            double radius, double resolve_below) {
   return SweptFootprint(vehicle).contact(start, end, radius, resolve_below);
@@ -162,6 +209,13 @@ SweptContact SweptFootprint::contact(const Vec2& start, const Vec2& end, double 
       SweptContact far;
       far.min_clearance = std::sqrt(abs_sq(d)) - reach;  // a lower bound, > 0 >= resolve_below
       return far;
+    }
+    // Near ones whose path relative to the footprint passes it by: no search. Exact: where this
+    // holds every g(t) the search would evaluate is positive, so it finds no overlap either.
+    if (stays_clear(start, end, radius)) {
+      SweptContact clear;
+      clear.min_clearance = 0.0;  // a lower bound, >= resolve_below
+      return clear;
     }
   }
   const Clearance g(*this, start, end, radius);

@@ -79,6 +79,10 @@ class SweptFootprint {
   const VehicleSweep& sweep() const { return v_; }
   /// The footprint's centre and unit heading at time t in [0, duration].
   void pose(double t, Vec2& centre, Vec2& axis) const;
+  /// A cheap sufficient test that the disc never overlaps during the step (g(t) > 1e-6 m for
+  /// every t): its path relative to the footprint, within a bound on its bend of the chord
+  /// between the step's ends, misses the footprint's box widened by the radius.
+  bool stays_clear(const Vec2& start, const Vec2& end, double radius) const;
 
  private:
   VehicleSweep v_;

@@ -76,6 +76,45 @@ TEST(SweptContact, AgreesWithBruteForceOnRandomSweeps) {
   EXPECT_GT(checked, 800);
 }
 
+TEST(SweptContact, StaysClearOnlyWhereNoMomentOverlaps) {
+  // stays_clear() lets overlap-only queries skip the search: wherever it holds, brute force over
+  // the step finds g > 0 everywhere, and the overlap-only answer (which uses it) equals the
+  // resolved one (which does not). Sharp turns (up to 1.5 rad per step) and grazing discs make
+  // the chord's bend matter: with no bend allowance for turning sweeps this test fails.
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int clear = 0, near_misses = 0, overlaps = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    VehicleSweep v;
+    v.position = Vec2(u(gen), u(gen));
+    v.heading = 3.0 * u(gen);
+    v.distance = 0.5 * (1.0 + u(gen)) * 0.6;
+    v.turn = trial % 4 == 0 ? 0.0 : 1.5 * u(gen);
+    v.duration = 1.0 / 3.0;
+    const Vec2 a = v.position + Vec2(1.8 * u(gen), 1.8 * u(gen));
+    const Vec2 b = a + Vec2(0.7 * u(gen), 0.7 * u(gen));
+    const double r = 0.3;
+    const SweptFootprint f(v);
+    const SweptContact resolved = f.contact(a, b, r, kInf);
+    for (const double below : {-kInf, 0.0}) {
+      const SweptContact quick = f.contact(a, b, r, below);
+      ASSERT_EQ(quick.overlapped(), resolved.overlapped()) << trial;
+      if (resolved.overlapped()) {
+        ASSERT_EQ(quick.first_overlap, resolved.first_overlap) << trial;
+      }
+    }
+    overlaps += resolved.overlapped();
+    if (!f.stays_clear(a, b, r)) continue;
+    ++clear;
+    const Brute br = brute_force(v, a, b, r, 4000);
+    ASSERT_GT(br.min, 0.0) << trial;
+    near_misses += br.min < 0.05;
+  }
+  EXPECT_GT(clear, 1000);
+  EXPECT_GT(near_misses, 20);  // it does pass discs close by
+  EXPECT_GT(overlaps, 300);
+}
+
 TEST(SweptContact, FindsAnOverlapBetweenTheStepEnds) {
   // A disc crossing the front-left corner of a standing footprint at 2 m/s, 0.28 m from it.
   VehicleSweep v;
