@@ -28,6 +28,10 @@ void AgentKdTree::build_node(std::size_t begin, std::size_t end, std::size_t nod
   Node& nd = nodes_[node];
   nd.begin = begin;
   nd.end = end;
+  const bool leaf = end - begin <= static_cast<std::size_t>(kMaxLeafSize);
+  // A small crowd is queried by one scan in item order: only the order matters, and the leaves'
+  // boxes, which do not change it, are never read.
+  if (leaf && scanned_whole()) return;
   nd.min_x = nd.max_x = items_[begin].x;
   nd.min_y = nd.max_y = items_[begin].y;
   for (std::size_t i = begin + 1; i < end; ++i) {
@@ -36,7 +40,7 @@ void AgentKdTree::build_node(std::size_t begin, std::size_t end, std::size_t nod
     nd.max_y = std::max(nd.max_y, items_[i].y);
     nd.min_y = std::min(nd.min_y, items_[i].y);
   }
-  if (end - begin <= static_cast<std::size_t>(kMaxLeafSize)) return;
+  if (leaf) return;
 
   const bool vertical = nd.max_x - nd.min_x > nd.max_y - nd.min_y;
   const double split = vertical ? 0.5 * (nd.max_x + nd.min_x) : 0.5 * (nd.max_y + nd.min_y);
@@ -71,7 +75,7 @@ void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max
   const auto k = static_cast<std::size_t>(max_neighbors);
   // A small crowd (a POMDP's twenty pedestrians): one scan in leaf order beats the descent.
   // Only exact distance ties could be ordered differently from the descent.
-  const bool small = items_.size() <= 2 * static_cast<std::size_t>(kMaxLeafSize);
+  const bool small = scanned_whole();
   const auto search = [&](double& range) {
     if (small) {
       scan(position, self, range, k, 0, items_.size(), out);
