@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -307,6 +310,43 @@ TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
   const sim::Vec2 goal = s.goals[0];
   const sim::Vec2 expected = (goal - st.pedestrians[1].position).normalized() * 1.2;
   EXPECT_NEAR((s3.pedestrians[1].velocity - expected).norm(), 0.0, 1e-12);
+}
+
+TEST(DrivingPomdp, AReusedSearchWithItsNoiseTableSearchesAsAFreshOne) {
+  // reset_scratch keeps the table of normals from one search to the next: entries of earlier
+  // searches (the same seed again: every lookup a hit; other seeds and crowd sizes: stale slots)
+  // must not change a search.
+  const sim::Scenario s = sparse_scene("porca");
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  const planners::DrivingPomdp pomdp(s, *model, path, {});
+  const auto particles = [](std::size_t n) {
+    std::vector<planners::DrivingPomdp::State> out;
+    for (int k = 0; k < 12; ++k) {
+      planners::DrivingPomdp::State st;
+      st.speed = 0.5;
+      for (std::size_t i = 0; i < n; ++i) {
+        st.pedestrians.push_back({{2.0 + i, 0.9 - 0.6 * i}, {-0.5, 0.1 * i}, 1.0, 0.3, (k + static_cast<int>(i)) % 3});
+      }
+      out.push_back(st);
+    }
+    return out;
+  };
+  planners::DespotParams p;
+  p.scenarios = 12;
+  p.max_trials = 40;
+  p.rollout_depth = 6;
+  p.continue_rollouts = true;
+  const auto stats_of = [&](planners::Despot<planners::DrivingPomdp>& d, std::size_t n, std::uint64_t seed) {
+    planners::DespotStats st;
+    const int a = d.search(particles(n), seed, &st);
+    return std::make_tuple(a, st.nodes, st.lower, st.upper, st.particle_steps, st.rollout_steps);
+  };
+  planners::Despot<planners::DrivingPomdp> reused(pomdp, p);
+  for (const auto& [n, seed] : {std::pair<std::size_t, std::uint64_t>{3, 5}, {3, 5}, {4, 6}, {2, 5}, {4, 7}}) {
+    planners::Despot<planners::DrivingPomdp> fresh(pomdp, p);
+    EXPECT_EQ(stats_of(reused, n, seed), stats_of(fresh, n, seed)) << n << " " << seed;
+  }
 }
 
 TEST(PomdpPlanner, TwoThreadsDecideExactlyAsOne) {

@@ -27,6 +27,8 @@
 // fills next[a], out[a] for every action at once, exactly as step() would: expansions use it to
 // share the work that does not depend on the action. Optionally rollout_step(State&, uint64_t,
 // int, Scratch&): the simulation rollouts use for the lower bound (a cheaper one), step() else.
+// Optionally reset_scratch(Scratch&) const: makes a used scratch act as a fresh one (each search
+// calls it instead of constructing its scratch anew).
 //
 // All search state lives in a Despot object (one per search, or reused): no globals, no statics.
 // threads > 1 steps the particles of an expansion and runs their rollouts in parallel (OpenMP);
@@ -218,8 +220,15 @@ class Despot {
   void reset(const std::vector<State>& particles) {
     const int threads = std::max(1, params_.threads);
     // Fresh per search: a model's scratch may carry state from step to step (a neighbour
-    // index's order), and a search must not depend on the one before it.
-    scratch_.assign(static_cast<std::size_t>(threads), Scratch{});
+    // index's order), and a search must not depend on the one before it. A model with
+    // reset_scratch() makes a scratch act as a fresh one itself, keeping what cannot carry state
+    // (the driving POMDP's table of pure values, whose memory is worth keeping).
+    if constexpr (requires(Scratch& sc) { model_->reset_scratch(sc); }) {
+      scratch_.resize(static_cast<std::size_t>(threads));
+      for (Scratch& sc : scratch_) model_->reset_scratch(sc);
+    } else {
+      scratch_.assign(static_cast<std::size_t>(threads), Scratch{});
+    }
     rollout_steps_counted_.assign(static_cast<std::size_t>(threads), 0);
     vnodes_.clear();
     qnodes_.clear();

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "models/preferred_velocity.h"
 #include "models/rounding.h"
@@ -19,6 +20,12 @@ DrivingPomdp::DrivingPomdp(const sim::Scenario& scenario, const models::MotionMo
       dv_(scenario.vehicle.acceleration * scenario.simulation.planner_period), others_(std::move(others)) {
   // The episode ends where the vehicle counts as arrived: the goal tolerance short of the end.
   goal_arc_ = std::max(0.0, path.length() - scenario.vehicle.goal_tolerance);
+}
+
+void DrivingPomdp::reset_scratch(Scratch& scratch) const {
+  StepNoise noise = std::move(scratch.noise);
+  scratch = Scratch{};
+  scratch.noise = std::move(noise);
 }
 
 models::VehicleAgent DrivingPomdp::other_at(std::size_t k, int step) const {

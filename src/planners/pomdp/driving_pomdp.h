@@ -123,6 +123,8 @@ class DrivingPomdp {
                std::vector<models::VehicleAgent> = {}) = delete;
 
   int num_actions() const { return 3; }
+  /// A scratch that acts as a fresh one, its table of normals (pure values) kept.
+  void reset_scratch(Scratch& scratch) const;
   double discount() const { return params_.discount; }
   StepOutcome step(State& s, std::uint64_t random, int action, Scratch& scratch) const;
   /// step() as rollouts see it: with a finite rollout_model_range, far pedestrians by Pref-Vel.
