@@ -1,5 +1,10 @@
 // DESPOT on small problems with known answers, the intention belief, the driving POMDP's rewards.
+#include <omp.h>
+
 #include <cmath>
+#include <tuple>
+#include <type_traits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -144,6 +149,32 @@ TEST(Despot, ATrialBudgetedSearchIsRepeatableAtAnyThreadCount) {
   EXPECT_EQ(run(1, 5), run(1, 5));
   EXPECT_EQ(run(1, 5), run(2, 5));
   EXPECT_NE(std::get<1>(run(1, 5)), 0);
+}
+
+TEST(Despot, ASearchOnAnotherParallelRegionsThreadIsTheSame) {
+  // porca bench runs trials on OpenMP threads, each search with threads = 1: a search on the
+  // bench's thread 1 must use its own thread 0's memory and counters, not index them by the
+  // caller's thread number (which ran past them, and lost the rollout steps it counted).
+  const Coin coin;
+  for (const bool continued : {false, true}) {
+    DespotParams p;
+    p.scenarios = 60;
+    p.max_trials = 100;
+    p.continue_rollouts = continued;
+    const auto stats_of = [&] {
+      Despot<Coin> d(coin, p);
+      planners::DespotStats st;
+      const int a = d.search(coin_particles(60), 5, &st);
+      return std::make_tuple(a, st.nodes, st.lower, st.upper, st.particle_steps, st.rollout_steps);
+    };
+    const auto alone = stats_of();
+    std::vector<std::remove_const_t<decltype(alone)>> inside(2);
+#pragma omp parallel num_threads(2)
+    inside[static_cast<std::size_t>(omp_get_thread_num())] = stats_of();
+    EXPECT_GT(std::get<5>(alone), 0);
+    EXPECT_EQ(inside[0], alone) << continued;
+    EXPECT_EQ(inside[1], alone) << continued;
+  }
 }
 
 TEST(Despot, AReusedSearchObjectSearchesAsAFreshOne) {

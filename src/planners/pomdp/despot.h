@@ -266,10 +266,10 @@ class Despot {
       if (node.terminal) continue;  // nothing follows a terminal step
       for (const int p : node.particles) bound_jobs_.push_back({v, p, 0.0, 0.0});
     }
-    const auto bound = [this](BoundJob& job, Scratch& sc) {
+    const auto bound = [this](BoundJob& job, int thread) {
       const VNode& node = vnodes_[static_cast<std::size_t>(job.node)];
       const int remaining = std::max(0, std::min(params_.rollout_depth, params_.max_depth - node.depth));
-      const double value = rollout(job.particle, node.depth, remaining, sc);
+      const double value = rollout(job.particle, node.depth, remaining, thread);
       const double w = weight_of_[static_cast<std::size_t>(job.particle)] * discount_to(node.depth);
       job.lower = w * value;
       job.upper = w * model_->upper_bound(states_[static_cast<std::size_t>(job.particle)]);
@@ -279,9 +279,11 @@ class Despot {
       // Dynamic: the jobs differ in cost (a continued rollout simulates one step, a fresh one up
       // to rollout_depth), and with a handful of them a static split leaves one thread idle.
 #pragma omp parallel for num_threads(params_.threads) schedule(dynamic, 1)
-      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], scratch(omp_get_thread_num()));
+      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], omp_get_thread_num());
     } else {  // without OpenMP's loop: its per-iteration cost shows in cheap models (RockSample)
-      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], scratch(0));
+      // Thread 0 of this search, named explicitly: outside a region of its own,
+      // omp_get_thread_num() is the caller's (a bench running trials in parallel).
+      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], 0);
     }
     for (auto& c : rollout_steps_counted_) {
       rollout_steps_ += c;
@@ -311,8 +313,9 @@ class Despot {
   /// streams: step k of its rollout is step k + 1 of the parent's), so only the steps beyond the
   /// parent's are simulated; the sum is then formed in the same order as a fresh rollout's, so
   /// the value is the same to the last bit.
-  double rollout(int p, int depth, int remaining, Scratch& sc) {
-    if (!params_.continue_rollouts) return fresh_rollout(p, depth, remaining, sc);
+  double rollout(int p, int depth, int remaining, int thread) {
+    if (!params_.continue_rollouts) return fresh_rollout(p, depth, remaining, thread);
+    Scratch& sc = scratch(thread);
     Rollout& r = rollouts_[static_cast<std::size_t>(p)];
     const State& start = states_[static_cast<std::size_t>(p)];
     r.first_action = model_->default_action(start);
@@ -335,7 +338,7 @@ class Despot {
       r.rewards.push_back(o.reward);
       r.terminal = o.terminal;
     }
-    rollout_steps_counted_[static_cast<std::size_t>(omp_get_thread_num())] += static_cast<long long>(r.rewards.size() - reused);
+    rollout_steps_counted_[static_cast<std::size_t>(thread)] += static_cast<long long>(r.rewards.size() - reused);
     double value = 0.0, discount = 1.0;
     for (const double reward : r.rewards) {
       value += discount * reward;
@@ -368,7 +371,8 @@ class Despot {
   }
 
   /// rollout() without keeping anything: the plain DESPOT rollout.
-  double fresh_rollout(int p, int depth, int remaining, Scratch& sc) {
+  double fresh_rollout(int p, int depth, int remaining, int thread) {
+    Scratch& sc = scratch(thread);
     State s = states_[static_cast<std::size_t>(p)];
     double value = 0.0, discount = 1.0;
     bool terminal = false;
@@ -380,7 +384,7 @@ class Despot {
       discount *= model_->discount();
       terminal = o.terminal;
     }
-    rollout_steps_counted_[static_cast<std::size_t>(omp_get_thread_num())] += t;
+    rollout_steps_counted_[static_cast<std::size_t>(thread)] += t;
     if (!terminal) value += discount * model_->leaf_value(s);
     return value;
   }
