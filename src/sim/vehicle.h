@@ -29,15 +29,15 @@ inline double commanded_speed(const VehicleSpec& spec, double period, double spe
 /// Imperfect speed control (paper §V-B4, "a small Gaussian noise to the transition"): whatever
 /// the action, MAINTAIN included, the speed reached is the commanded one plus N(0, control_noise),
 /// clamped to [0, max_speed]. The world and the POMDP both call this, with their own streams.
-inline double noisy_speed(const VehicleSpec& spec, double commanded, Rng& rng) {
-  const double noise = spec.control_noise > 0 ? rng.normal(0.0, spec.control_noise) : 0.0;
-  return std::clamp(commanded + noise, 0.0, spec.max_speed);
-}
-/// The same with the unit normal already drawn (rng.normal() of the stream above; unused without
-/// control noise): the POMDP draws a step's normals once for all the states that share its stream.
+/// `unit_normal`: the stream's rng.normal(), drawn by the caller (unused without control noise),
+/// so that the POMDP can draw a step's normals once for all the states that share its stream.
 inline double noisy_speed(const VehicleSpec& spec, double commanded, double unit_normal) {
   const double noise = spec.control_noise > 0 ? 0.0 + spec.control_noise * unit_normal : 0.0;
   return std::clamp(commanded + noise, 0.0, spec.max_speed);
+}
+/// The same, drawing the normal from `rng` (only when there is control noise).
+inline double noisy_speed(const VehicleSpec& spec, double commanded, Rng& rng) {
+  return noisy_speed(spec, commanded, spec.control_noise > 0 ? rng.normal() : 0.0);
 }
 
 /// The speed over the next planner period after `command`.
