@@ -5,6 +5,7 @@ add_executable(models_tests
   models/agent_grid_test.cpp
   models/agent_kd_tree_test.cpp
   models/linear_program_test.cpp
+  models/motion_model_test.cpp
   models/obstacle_set_test.cpp
   models/orca_test.cpp
   models/patience_test.cpp

@@ -33,7 +33,8 @@ struct CrowdView {
   /// Optional, indexed like agents: agents marked 0 are not simulated by the model but walk at
   /// their preferred velocity (Pref-Vel, within max_speed); they still count as neighbours of the
   /// others. Empty: every agent is simulated. The POMDP's cheaper rollouts use it for pedestrians
-  /// far from the vehicle (planners/pomdp/driving_pomdp.h).
+  /// far from the vehicle (planners/pomdp/driving_pomdp.h). Models whose agents move
+  /// independently (agents_independent()) ignore it.
   std::span<const unsigned char> simulated = {};
 };
 
@@ -93,6 +94,12 @@ class MotionModel {
   /// `out` (out.size() == crowd.agents.size()). Agent order does not matter.
   virtual void compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
                        ModelWorkspace& ws) const = 0;
+  /// True when compute() gives each agent's update from that agent alone: not from the other
+  /// agents, the obstacles, the vehicles, CrowdView::simulated, dt or the workspace (Const-Vel,
+  /// Pref-Vel). A caller may then reuse a crowd's step wherever the same agents start it again
+  /// (the driving POMDP's planners/pomdp/crowd_memo.h). Claiming it wrongly breaks such callers:
+  /// tests/models check it against each agent stepped alone.
+  virtual bool agents_independent() const { return false; }
 };
 
 /// One whole step: phase one into ws.updates, then for every agent v = v_new, p += v * dt and the

@@ -9,6 +9,7 @@ namespace porca::models {
 class ConstVel final : public MotionModel {
  public:
   std::string_view name() const override { return "const-vel"; }
+  bool agents_independent() const override { return true; }
   void compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
                ModelWorkspace& ws) const override;
 };
@@ -18,6 +19,7 @@ class ConstVel final : public MotionModel {
 class PrefVel final : public MotionModel {
  public:
   std::string_view name() const override { return "pref-vel"; }
+  bool agents_independent() const override { return true; }
   void compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
                ModelWorkspace& ws) const override;
 };

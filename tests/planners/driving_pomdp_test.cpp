@@ -1,6 +1,8 @@
 // The driving POMDP against the world it plans for: one clock (the same order of reactions and
 // moves), the same collision test, the same vehicle noise.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -152,6 +154,94 @@ TEST(StepNoise, LookupsAreTheDrawsThemselves) {
     Rng vehicle(derive_seed(random, 1));
     ASSERT_EQ(z.vehicle, vehicle.normal()) << k;
   }
+}
+
+/// Every field of a step's result, to the bit (vectors as their components).
+auto step_result(const planners::DrivingPomdp::State& st, const planners::StepOutcome& out) {
+  std::vector<std::uint64_t> bits = {std::bit_cast<std::uint64_t>(st.arc), std::bit_cast<std::uint64_t>(st.speed),
+                                     std::bit_cast<std::uint64_t>(out.reward), out.observation,
+                                     static_cast<std::uint64_t>(out.terminal)};
+  for (const auto& p : st.pedestrians) {
+    for (const double v : {p.position.x(), p.position.y(), p.velocity.x(), p.velocity.y(), p.patience, p.radius}) {
+      bits.push_back(std::bit_cast<std::uint64_t>(v));
+    }
+    bits.push_back(static_cast<std::uint64_t>(p.intention));
+  }
+  return bits;
+}
+
+TEST(DrivingPomdp, AMemoisedPedestrianMoveIsTheMoveItself) {
+  // Under Pref-Vel the scratch remembers the pedestrians' moves by stream value (crowd_memo.h).
+  // One scratch sees every state below; each step must equal the same step in a fresh scratch:
+  // repeats (hits), states one bit away under a remembered stream value (must miss), tree and
+  // rollout steps and all three actions on the same move, and more values than the memo has slots.
+  const sim::Scenario s = sparse_scene("pref-vel");
+  const auto model = models::make_motion_model("pref-vel", s.crowd.params);
+  ASSERT_TRUE(model->agents_independent());
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams params;
+  params.rollout_model_range = 1.0;
+  const planners::DrivingPomdp pomdp(s, *model, path, params);
+  planners::DrivingPomdp::State base;
+  base.speed = 0.5;
+  base.pedestrians = {{{2.6, 0.9}, {-0.8, 0}, 0.7, 0.3, 0}, {{3.2, -1.4}, {0, 0.9}, 1.0, 0.3, 1},
+                      {{1.8, -1.3}, {0, 0}, 1.0, 0.25, 2}};
+  std::vector<planners::DrivingPomdp::State> variants = {base};
+  for (int field = 0; field < 6; ++field) {
+    auto v = base;
+    auto& p = v.pedestrians[static_cast<std::size_t>(field % 3)];
+    const auto bump = [](double x) { return std::nextafter(x, 10.0); };
+    if (field == 0) p.position.x() = bump(p.position.x());
+    if (field == 1) p.velocity.y() = bump(p.velocity.y());
+    if (field == 2) p.patience = bump(p.patience);
+    if (field == 3) p.radius = bump(p.radius);
+    if (field == 4) p.intention = (p.intention + 1) % 2;
+    if (field == 5) v.pedestrians.pop_back();  // a crowd of another size
+    variants.push_back(v);
+  }
+  planners::DrivingPomdp::Scratch shared;
+  Rng order(3);
+  for (int k = 0; k < 6000; ++k) {
+    const std::uint64_t random = derive_seed(17, order.below(k < 3000 ? 40 : 3 * planners::CrowdMemo<planners::DrivingPomdp::Pedestrian>::kSlots));
+    const auto& start = variants[order.below(variants.size())];
+    const int action = static_cast<int>(order.below(3));
+    planners::DrivingPomdp::Scratch fresh;
+    auto a = start, b = start;
+    if (k % 3 == 0) {
+      ASSERT_EQ(step_result(a, pomdp.rollout_step(a, random, action, shared)),
+                step_result(b, pomdp.rollout_step(b, random, action, fresh))) << k;
+    } else if (k % 3 == 1) {
+      ASSERT_EQ(step_result(a, pomdp.step(a, random, action, shared)),
+                step_result(b, pomdp.step(b, random, action, fresh))) << k;
+    } else {
+      planners::DrivingPomdp::State na[3], nb[3];
+      planners::StepOutcome oa[3], ob[3];
+      pomdp.step_actions(start, random, na, oa, shared);
+      pomdp.step_actions(start, random, nb, ob, fresh);
+      for (int act = 0; act < 3; ++act) ASSERT_EQ(step_result(na[act], oa[act]), step_result(nb[act], ob[act])) << k;
+    }
+  }
+}
+
+TEST(DrivingPomdp, AScratchResetForAnotherModelForgetsItsMoves) {
+  // The memo holds one model's moves: a scratch reset by a model with other goals must not
+  // answer from them.
+  const sim::Scenario s = sparse_scene("pref-vel");
+  sim::Scenario t = s;
+  for (auto& g : t.goals) g += sim::Vec2(0.0, 3.0);
+  const auto model = models::make_motion_model("pref-vel", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  const planners::DrivingPomdp first(s, *model, path, {}), second(t, *model, path, {});
+  planners::DrivingPomdp::State st;
+  st.speed = 0.5;
+  st.pedestrians = {{{2.6, 0.9}, {-0.8, 0}, 1.0, 0.3, 0}, {{3.2, -1.4}, {0, 0.9}, 1.0, 0.3, 1}};
+  planners::DrivingPomdp::Scratch used, fresh;
+  auto x = st, y = st, z = st;
+  const auto by_first = step_result(x, first.step(x, 9, 1, used));
+  second.reset_scratch(used);
+  const auto after_reset = step_result(y, second.step(y, 9, 1, used));
+  EXPECT_EQ(after_reset, step_result(z, second.step(z, 9, 1, fresh)));
+  EXPECT_NE(after_reset, by_first);  // the goals matter
 }
 
 TEST(DrivingPomdp, PedestrianNoiseIsTheStreamsNormalsYThenX) {
@@ -312,12 +402,14 @@ TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
   EXPECT_NEAR((s3.pedestrians[1].velocity - expected).norm(), 0.0, 1e-12);
 }
 
-TEST(DrivingPomdp, AReusedSearchWithItsNoiseTableSearchesAsAFreshOne) {
-  // reset_scratch keeps the table of normals from one search to the next: entries of earlier
-  // searches (the same seed again: every lookup a hit; other seeds and crowd sizes: stale slots)
-  // must not change a search.
-  const sim::Scenario s = sparse_scene("porca");
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+class ReusedSearch : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ReusedSearch, WithItsTablesSearchesAsAFreshOne) {
+  // reset_scratch keeps the table of normals (and, under Pref-Vel, the memo's memory) from one
+  // search to the next: entries of earlier searches (the same seed again: every lookup a hit;
+  // other seeds and crowd sizes: stale slots) must not change a search.
+  const sim::Scenario s = sparse_scene(GetParam());
+  const auto model = models::make_motion_model(GetParam(), s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});
   const auto particles = [](std::size_t n) {
@@ -348,6 +440,11 @@ TEST(DrivingPomdp, AReusedSearchWithItsNoiseTableSearchesAsAFreshOne) {
     EXPECT_EQ(stats_of(reused, n, seed), stats_of(fresh, n, seed)) << n << " " << seed;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, ReusedSearch, ::testing::Values("porca", "pref-vel"),
+                         [](const auto& param_info) {
+                           return param_info.param == "pref-vel" ? std::string("pref_vel") : param_info.param;
+                         });
 
 TEST(PomdpPlanner, TwoThreadsDecideExactlyAsOne) {
   // Threads share an expansion's rollouts (most new nodes hold one particle); every bound is

@@ -22,10 +22,20 @@ DrivingPomdp::DrivingPomdp(const sim::Scenario& scenario, const models::MotionMo
   goal_arc_ = std::max(0.0, path.length() - scenario.vehicle.goal_tolerance);
 }
 
+bool DrivingPomdp::Pedestrian::same_bits(const Pedestrian& o) const {
+  const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  return same(position.x(), o.position.x()) && same(position.y(), o.position.y()) &&
+         same(velocity.x(), o.velocity.x()) && same(velocity.y(), o.velocity.y()) &&
+         same(patience, o.patience) && same(radius, o.radius) && intention == o.intention;
+}
+
 void DrivingPomdp::reset_scratch(Scratch& scratch) const {
   StepNoise noise = std::move(scratch.noise);
+  CrowdMemo<Pedestrian> memo = std::move(scratch.memo);
   scratch = Scratch{};
   scratch.noise = std::move(noise);
+  scratch.memo = std::move(memo);
+  scratch.memo.clear();
 }
 
 models::VehicleAgent DrivingPomdp::other_at(std::size_t k, int step) const {
@@ -192,26 +202,44 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, double vehicle_normal, int acti
   return out;
 }
 
+double DrivingPomdp::advance_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const {
+  // An independent crowd moves the same under every action, in the tree and in rollouts alike
+  // (the rollouts' model range changes nothing when no one interacts): crowd_memo.h.
+  const bool memo = model_.agents_independent();
+  const std::size_t n = s.pedestrians.size();
+  if (memo) {
+    const CrowdMemo<Pedestrian>::Move move = scratch.memo.find(random, s.pedestrians);
+    if (!move.after.empty()) {
+      scratch.starts.resize(n);
+      for (std::size_t i = 0; i < n; ++i) scratch.starts[i] = s.pedestrians[i].position;
+      std::copy(move.after.begin(), move.after.end(), s.pedestrians.begin());
+      return move.vehicle_normal;
+    }
+    scratch.before.assign(s.pedestrians.begin(), s.pedestrians.end());
+  }
+  const StepNoise::Normals z = scratch.noise.get(random, n);
+  move_pedestrians(s, z.pedestrians, scratch, rollout);
+  if (memo) scratch.memo.store(random, scratch.before, s.pedestrians, z.vehicle);
+  return z.vehicle;
+}
+
 StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
-  const StepNoise::Normals z = scratch.noise.get(random, s.pedestrians.size());
-  move_pedestrians(s, z.pedestrians, scratch);
-  return move_vehicle(s, z.vehicle, action, scratch.starts);
+  const double vehicle_normal = advance_pedestrians(s, random, scratch, false);
+  return move_vehicle(s, vehicle_normal, action, scratch.starts);
 }
 
 StepOutcome DrivingPomdp::rollout_step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
-  const StepNoise::Normals z = scratch.noise.get(random, s.pedestrians.size());
-  move_pedestrians(s, z.pedestrians, scratch, true);
-  return move_vehicle(s, z.vehicle, action, scratch.starts, false);
+  const double vehicle_normal = advance_pedestrians(s, random, scratch, true);
+  return move_vehicle(s, vehicle_normal, action, scratch.starts, false);
 }
 
 void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                                 Scratch& scratch) const {
-  const StepNoise::Normals z = scratch.noise.get(random, s.pedestrians.size());
   next[0] = s;
-  move_pedestrians(next[0], z.pedestrians, scratch);
+  const double vehicle_normal = advance_pedestrians(next[0], random, scratch, false);
   for (int a = num_actions() - 1; a >= 0; --a) {
     if (a > 0) next[a] = next[0];
-    out[a] = move_vehicle(next[a], z.vehicle, a, scratch.starts);
+    out[a] = move_vehicle(next[a], vehicle_normal, a, scratch.starts);
   }
 }
 

@@ -24,6 +24,7 @@
 
 #include "models/motion_model.h"
 #include "models/swept_contact.h"
+#include "planners/pomdp/crowd_memo.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/step_noise.h"
 #include "sim/path.h"
@@ -88,6 +89,8 @@ class DrivingPomdp {
     double patience = 1.0;
     double radius = 0.3;
     int intention = 0;  ///< A goal index; goals.size() is "stop".
+    /// Equal in every field's bits (CrowdMemo's test: -0.0 is not 0.0 here).
+    bool same_bits(const Pedestrian& o) const;
   };
   struct State {
     double arc = 0.0;
@@ -108,6 +111,9 @@ class DrivingPomdp {
     std::vector<unsigned char> simulated;  ///< Rollouts: which pedestrians the model moves.
     std::vector<models::VehicleAgent> vehicles;  ///< Ours, then the other vehicles, this step.
     StepNoise noise;  ///< The steps' normals by stream value.
+    /// The pedestrians' moves by stream value, when the crowd model's agents move independently.
+    CrowdMemo<Pedestrian> memo;
+    std::vector<Pedestrian> before;  ///< A step's pedestrians as it began (for the memo).
   };
   /// m/s: the pedestrians' speed limit inside the POMDP (models::Agent's default).
   static constexpr double kPedestrianMaxSpeed = 1.5;
@@ -123,7 +129,8 @@ class DrivingPomdp {
                std::vector<models::VehicleAgent> = {}) = delete;
 
   int num_actions() const { return 3; }
-  /// A scratch that acts as a fresh one, its table of normals (pure values) kept.
+  /// A scratch that acts as a fresh one, its tables' memory kept (normals are pure values; the
+  /// memo of pedestrian moves is emptied, as it holds this model's moves).
   void reset_scratch(Scratch& scratch) const;
   double discount() const { return params_.discount; }
   StepOutcome step(State& s, std::uint64_t random, int action, Scratch& scratch) const;
@@ -155,6 +162,9 @@ class DrivingPomdp {
   /// vehicle's with the collision test, reward and observation.
   void move_pedestrians(State& s, std::span<const double> normals, Scratch& scratch,
                         bool rollout = false) const;
+  /// The pedestrians' half of the step with stream value `random`, from the memo when the crowd
+  /// model allows it and it holds the move; returns the vehicle's normal for the other half.
+  double advance_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const;
   /// `observe`: compute the observation (rollouts need only the reward and the end).
   StepOutcome move_vehicle(State& s, double vehicle_normal, int action,
                            const std::vector<sim::Vec2>& starts, bool observe = true) const;
