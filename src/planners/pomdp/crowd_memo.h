@@ -52,8 +52,10 @@ class CrowdMemo {
     return {std::span<const Pedestrian>(outputs_.data() + slot * capacity_, before.size()), normals_[slot]};
   }
 
-  void store(std::uint64_t random, std::span<const Pedestrian> before, std::span<const Pedestrian> after,
-             double vehicle_normal) {
+  /// Storing a move, in two halves around it, so that the caller can move the states in place:
+  /// begin() takes the starting states (after a miss of find() for the same value), finish() the
+  /// end and the vehicle's normal. The slot answers only once finished.
+  void begin(std::uint64_t random, std::span<const Pedestrian> before) {
     if (before.empty()) return;
     if (before.size() > capacity_ || keys_.empty()) {
       capacity_ = std::max(capacity_, before.size());
@@ -67,9 +69,16 @@ class CrowdMemo {
     }
     const std::size_t slot = slot_of(random);
     std::copy(before.begin(), before.end(), inputs_.begin() + static_cast<std::ptrdiff_t>(slot * capacity_));
-    std::copy(after.begin(), after.end(), outputs_.begin() + static_cast<std::ptrdiff_t>(slot * capacity_));
     keys_[slot] = random;
     counts_[slot] = before.size();
+    generations_[slot] = 0;  // not yet an answer
+  }
+
+  void finish(std::uint64_t random, std::span<const Pedestrian> after, double vehicle_normal) {
+    if (after.empty()) return;
+    const std::size_t slot = slot_of(random);
+    if (keys_[slot] != random || counts_[slot] != after.size()) return;  // begin() was not called
+    std::copy(after.begin(), after.end(), outputs_.begin() + static_cast<std::ptrdiff_t>(slot * capacity_));
     normals_[slot] = vehicle_normal;
     generations_[slot] = generation_;
   }
@@ -87,7 +96,8 @@ class CrowdMemo {
   std::vector<std::uint64_t> keys_;
   std::vector<std::size_t> counts_;
   std::vector<double> normals_;
-  std::vector<std::uint64_t> generations_;  ///< An entry counts only in the generation it was stored in.
+  /// An entry answers only in the generation it was finished in (0: begun, not finished).
+  std::vector<std::uint64_t> generations_;
 };
 
 }  // namespace porca::planners

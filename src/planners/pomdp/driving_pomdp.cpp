@@ -22,8 +22,11 @@ DrivingPomdp::DrivingPomdp(const sim::Scenario& scenario, const models::MotionMo
   goal_arc_ = std::max(0.0, path.length() - scenario.vehicle.goal_tolerance);
 }
 
+namespace {
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+}  // namespace
+
 bool DrivingPomdp::Pedestrian::same_bits(const Pedestrian& o) const {
-  const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
   return same(position.x(), o.position.x()) && same(position.y(), o.position.y()) &&
          same(velocity.x(), o.velocity.x()) && same(velocity.y(), o.velocity.y()) &&
          same(patience, o.patience) && same(radius, o.radius) && intention == o.intention;
@@ -61,7 +64,7 @@ sim::Pose DrivingPomdp::vehicle_pose(double arc) const {
 }
 
 const sim::Pose& DrivingPomdp::pose_of(const State& s) const {
-  if (std::bit_cast<std::uint64_t>(s.pose_arc) != std::bit_cast<std::uint64_t>(s.arc)) {
+  if (!same(s.pose_arc, s.arc)) {
     s.pose = vehicle_pose(s.arc);
     s.pose_arc = s.arc;
   }
@@ -215,11 +218,11 @@ double DrivingPomdp::advance_pedestrians(State& s, std::uint64_t random, Scratch
       std::copy(move.after.begin(), move.after.end(), s.pedestrians.begin());
       return move.vehicle_normal;
     }
-    scratch.before.assign(s.pedestrians.begin(), s.pedestrians.end());
+    scratch.memo.begin(random, s.pedestrians);
   }
   const StepNoise::Normals z = scratch.noise.get(random, n);
   move_pedestrians(s, z.pedestrians, scratch, rollout);
-  if (memo) scratch.memo.store(random, scratch.before, s.pedestrians, z.vehicle);
+  if (memo) scratch.memo.finish(random, s.pedestrians, z.vehicle);
   return z.vehicle;
 }
 

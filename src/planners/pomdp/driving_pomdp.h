@@ -113,7 +113,6 @@ class DrivingPomdp {
     StepNoise noise;  ///< The steps' normals by stream value.
     /// The pedestrians' moves by stream value, when the crowd model's agents move independently.
     CrowdMemo<Pedestrian> memo;
-    std::vector<Pedestrian> before;  ///< A step's pedestrians as it began (for the memo).
   };
   /// m/s: the pedestrians' speed limit inside the POMDP (models::Agent's default).
   static constexpr double kPedestrianMaxSpeed = 1.5;
