@@ -41,6 +41,8 @@ class Clearance {
     return Footprint(centre, axis, v_.half_length, v_.half_width).distance(point(t)) - radius_;
   }
 
+  double duration() const { return v_.duration; }
+
   /// The pedestrian lies beyond the front edge at time t (see SweptContact::ahead).
   bool ahead(double t) const {
     Vec2 centre, axis;
@@ -97,6 +99,79 @@ Minimum golden_minimum(const Clearance& g, double a, double b, double ga, double
   if (g1 < best.g) best = {x1, g1};
   if (g2 < best.g) best = {x2, g2};
   return best;
+}
+
+/// m: a lower bound on g above this decides "no overlap" in golden_finds_overlap(); far above the
+/// rounding of g's evaluations and of the bound's own arithmetic (about 1e-13 m at plaza
+/// coordinates), so the points the full search would still evaluate are all above 0.
+constexpr double kDecidedMargin = 1e-9;
+
+/// A lower bound on a convex g over [a, b] from its values at a <= x1 < x2 <= b: a secant's
+/// extension beyond its ends lies below a convex function. Left of x1 the secant (x1, x2) bounds
+/// g, right of x2 too; between them the secants (a, x1) and (x2, b). -infinity when a secant is
+/// degenerate (its ends coincide) or a value is not finite.
+double convex_lower_bound(double a, double ga, double x1, double g1, double x2, double g2, double b,
+                          double gb) {
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  if (!(x1 < x2) || !(a < x1) || !(x2 < b)) return kNone;
+  const double s12 = (g2 - g1) / (x2 - x1);
+  const double left = std::min(g1 + s12 * (a - x1), g1);
+  const double right = std::min(g2, g2 + s12 * (b - x2));
+  const double from_left = std::min(g1, g1 + (g1 - ga) / (x1 - a) * (x2 - x1));
+  const double from_right = std::min(g2, g2 - (gb - g2) / (b - x2) * (x2 - x1));
+  const double bound = std::min({left, right, std::max(from_left, from_right)});
+  return std::isfinite(bound) ? bound : kNone;
+}
+
+/// Whether golden_minimum(g, a, b, ga, gb).g < 0, decided as soon as it is known: at the first
+/// point the search evaluates below 0, or, for a convex g (`convex`: the vehicle drives
+/// straight), once the points seen bound every later one above kDecidedMargin. The same points in
+/// the same order as golden_minimum(), so the same answer wherever g is convex to within that
+/// margin; a near miss 3 cm off takes a handful of evaluations instead of 48.
+bool golden_finds_overlap(const Clearance& g, double a, double b, double ga, double gb, bool convex) {
+  constexpr double kInvPhi = 0.6180339887498949;
+  if (ga < 0.0 || gb < 0.0) return true;
+  double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
+  double g1 = g(x1), g2 = g(x2);
+  if (g1 < 0.0 || g2 < 0.0) return true;
+  for (int k = 0; k < kGoldenIterations; ++k) {
+    if (convex && convex_lower_bound(a, ga, x1, g1, x2, g2, b, gb) > kDecidedMargin) return false;
+    if (g1 <= g2) {
+      b = x2;
+      gb = g2;
+      x2 = x1;
+      g2 = g1;
+      x1 = b - kInvPhi * (b - a);
+      g1 = g(x1);
+      if (g1 < 0.0) return true;
+    } else {
+      a = x1;
+      ga = g1;
+      x1 = x2;
+      g1 = g2;
+      x2 = a + kInvPhi * (b - a);
+      g2 = g(x2);
+      if (g2 < 0.0) return true;
+    }
+  }
+  return false;
+}
+
+/// The step [0, duration] cut into `pieces` equal pieces, in order: visit(a, b, g(a), g(b), lower)
+/// with `lower` the Lipschitz bound (g(a) + g(b) - rate (b - a)) / 2 on g over [a, b]. Stops at
+/// the first visit that returns true, and returns whether one did.
+template <class Visit>
+bool for_each_piece(const Clearance& g, int pieces, double ga, double g_end, double rate, Visit visit) {
+  const double duration = g.duration();
+  double a = 0.0;
+  for (int k = 1; k <= pieces; ++k) {
+    const double b = k == pieces ? duration : duration * k / pieces;
+    const double gb = k == pieces ? g_end : g(b);
+    if (visit(a, b, ga, gb, 0.5 * (ga + gb - rate * (b - a)))) return true;
+    a = b;
+    ga = gb;
+  }
+  return false;
 }
 
 /// m: what the chord test (SweptFootprint::stays_clear) keeps between the disc and the footprint,
@@ -191,6 +266,40 @@ bool SweptFootprint::stays_clear(const Vec2& start, const Vec2& end, double radi
   return segment_misses_box(q0, q1, v_.half_length + widen, v_.half_width + widen);
 }
 
+bool SweptFootprint::overlaps(const Vec2& start, const Vec2& end, double radius) const {
+  // contact()'s steps for resolve_below = -infinity, where its search threshold (wanted()) is 0
+  // until the first overlap ends it; only the search within a piece stops earlier.
+  const Vec2 d = start - v_.position;
+  if (const double reach = reach_bound(start, end, radius); abs_sq(d) > reach * reach) return false;
+  if (stays_clear(start, end, radius)) return false;
+  const Clearance g(*this, start, end, radius);
+  const double duration = v_.duration;
+  double ga = g(0.0);
+  const double g_end = g(duration);
+  if (ga < 0.0) return true;
+  const double rate = g.rate_bound();
+  const double total = rate * duration;
+  if (0.5 * (ga + g_end - total) >= 0.0) return false;
+  return for_each_piece(g, piece_count(total), ga, g_end, rate,
+                        [&](double a, double b, double g_a, double g_b, double lower) {
+                          return (lower < 0.0 || !std::isfinite(lower)) &&
+                                 golden_finds_overlap(g, a, b, g_a, g_b, straight_);
+                        });
+}
+
+double SweptFootprint::reach_bound(const Vec2& start, const Vec2& end, double radius) const {
+  // A disc whose centre stays farther from the footprint's centre than the half-diagonal plus its
+  // radius cannot touch it. The centres part by at most the two motions (the disc's bounded by
+  // its L1 length): no square root for the many far ones.
+  return half_diagonal_ + radius + std::fabs(end.x() - start.x()) + std::fabs(end.y() - start.y()) +
+         v_.distance;
+}
+
+int SweptFootprint::piece_count(double total) const {
+  if (straight_ || !std::isfinite(total)) return 1;
+  return static_cast<int>(std::clamp(std::ceil(total / kResolution), 1.0, static_cast<double>(kMaxPieces)));
+}
+
 SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const Vec2& end,
                            double radius, double resolve_below) {
   return SweptFootprint(vehicle).contact(start, end, radius, resolve_below);
@@ -199,13 +308,8 @@ SweptContact swept_contact(const VehicleSweep& vehicle, const Vec2& start, const
 SweptContact SweptFootprint::contact(const Vec2& start, const Vec2& end, double radius,
                                      double resolve_below) const {
   if (resolve_below <= 0.0) {
-    // Only overlaps matter: a disc whose centre stays farther from the footprint's centre than
-    // the half-diagonal plus its radius cannot touch it. The centres part by at most the two
-    // motions (the disc's bounded by its L1 length): no square root for the many far ones.
     const Vec2 d = start - v_.position;
-    const double reach = half_diagonal_ + radius + std::fabs(end.x() - start.x()) +
-                         std::fabs(end.y() - start.y()) + v_.distance;
-    if (abs_sq(d) > reach * reach) {
+    if (const double reach = reach_bound(start, end, radius); abs_sq(d) > reach * reach) {
       SweptContact far;
       far.min_clearance = std::sqrt(abs_sq(d)) - reach;  // a lower bound, > 0 >= resolve_below
       return far;
@@ -238,28 +342,18 @@ SweptContact SweptFootprint::contact(const Vec2& start, const Vec2& end, double 
                     std::min(out.min_clearance, resolve_below));
   };
   if (0.5 * (ga + g_end - total) >= wanted()) return out;  // nothing in the step can matter
-  int pieces = 1;
-  if (!straight_ && std::isfinite(total)) {
-    pieces = static_cast<int>(std::clamp(std::ceil(total / kResolution), 1.0,
-                                         static_cast<double>(kMaxPieces)));
-  }
-  double a = 0.0;
-  for (int k = 1; k <= pieces; ++k) {
-    const double b = k == pieces ? duration : duration * k / pieces;
-    const double gb = k == pieces ? g_end : g(b);
-    const double lower = 0.5 * (ga + gb - rate * (b - a));
-    if (lower < wanted() || !std::isfinite(lower)) {
-      const Minimum m = golden_minimum(g, a, b, ga, gb);
-      out.min_clearance = std::min(out.min_clearance, m.g);
-      if (!out.overlapped() && m.g < 0.0) {
-        out.first_overlap = ga < 0.0 ? a : first_overlap_between(g, a, m.t);
-        out.ahead = g.ahead(out.first_overlap);
-      }
-    }
-    if (out.overlapped() && resolve_below == -std::numeric_limits<double>::infinity()) break;
-    a = b;
-    ga = gb;
-  }
+  for_each_piece(g, piece_count(total), ga, g_end, rate,
+                 [&](double a, double b, double g_a, double g_b, double lower) {
+                   if (lower < wanted() || !std::isfinite(lower)) {
+                     const Minimum m = golden_minimum(g, a, b, g_a, g_b);
+                     out.min_clearance = std::min(out.min_clearance, m.g);
+                     if (!out.overlapped() && m.g < 0.0) {
+                       out.first_overlap = g_a < 0.0 ? a : first_overlap_between(g, a, m.t);
+                       out.ahead = g.ahead(out.first_overlap);
+                     }
+                   }
+                   return out.overlapped() && resolve_below == -std::numeric_limits<double>::infinity();
+                 });
   return out;
 }
 

@@ -76,6 +76,12 @@ class SweptFootprint {
   explicit SweptFootprint(const VehicleSweep& sweep);
   /// swept_contact() of one disc against this sweep.
   SweptContact contact(const Vec2& start, const Vec2& end, double radius, double resolve_below) const;
+  /// contact(start, end, radius, -infinity).overlapped(), the same answer (test
+  /// SweptContact.OverlapsAnswersAsTheFullSearch), sooner: a straight sweep's search for the
+  /// minimum stops once its points bound g above 0 (distance to the box is convex along the
+  /// line the disc then follows in the footprint's frame), and any search at its first overlap.
+  /// For callers that need only whether (the POMDP's collision test), not when or how deep.
+  bool overlaps(const Vec2& start, const Vec2& end, double radius) const;
   const VehicleSweep& sweep() const { return v_; }
   /// The footprint's centre and unit heading at time t in [0, duration].
   void pose(double t, Vec2& centre, Vec2& axis) const;
@@ -85,6 +91,11 @@ class SweptFootprint {
   bool stays_clear(const Vec2& start, const Vec2& end, double radius) const;
 
  private:
+  /// m: the centres' distance beyond which the disc cannot touch the footprint in the step.
+  double reach_bound(const Vec2& start, const Vec2& end, double radius) const;
+  /// How many pieces the step is searched in, given the most g can change over it (m).
+  int piece_count(double total) const;
+
   VehicleSweep v_;
   bool straight_;
   Vec2 axis0_, centre0_, centre1_, axis1_;

@@ -115,6 +115,57 @@ TEST(SweptContact, StaysClearOnlyWhereNoMomentOverlaps) {
   EXPECT_GT(overlaps, 300);
 }
 
+TEST(SweptContact, OverlapsAnswersAsTheFullSearch) {
+  // overlaps() stops a straight sweep's search once a convexity bound puts g above 0: grazing
+  // discs (from 3 cm inside to 5 cm outside the footprint at some moment, walking any way) are
+  // where a wrong bound would answer "no" too soon. With the bound's secants taken as tangents
+  // (min(g1, g2) as the bound) this test fails.
+  std::mt19937_64 gen(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int straight = 0, turning = 0, overlaps = 0, near_misses = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    VehicleSweep v;
+    v.position = Vec2(20.0 * u(gen), 20.0 * u(gen));
+    v.heading = 3.2 * u(gen);
+    v.distance = 0.5 * (1.0 + u(gen)) * 0.6;
+    v.turn = trial % 2 == 0 ? 0.0 : 0.4 * u(gen);
+    v.duration = 1.0 / 3.0;
+    const SweptFootprint f(v);
+    // A point at the given clearance from the footprint at time t, on a random side.
+    const double t = 0.5 * (1.0 + u(gen)) * v.duration;
+    Vec2 centre, axis;
+    f.pose(t, centre, axis);
+    const double r = 0.3, clearance = 0.04 * u(gen) + 0.01;
+    const double reach = r + clearance;
+    const Vec2 side(-axis.y(), axis.x());
+    const double along = (v.half_length + reach) * u(gen), across = (v.half_width + reach) * u(gen);
+    Vec2 local = trial % 3 == 0 ? Vec2(along, u(gen) < 0 ? -(v.half_width + reach) : v.half_width + reach)
+                                : Vec2(u(gen) < 0 ? -(v.half_length + reach) : v.half_length + reach, across);
+    if (trial % 5 == 0) local = Vec2(std::copysign(v.half_length, along), std::copysign(v.half_width, across)) +
+                                reach * Vec2(std::copysign(1.0, along), std::copysign(1.0, across)).normalized();
+    const Vec2 at = centre + local.x() * axis + local.y() * side;
+    const Vec2 velocity = 2.0 * Vec2(u(gen), u(gen));
+    const Vec2 a = at - t * velocity, b = a + v.duration * velocity;
+    const bool full = f.contact(a, b, r, -kInf).overlapped();
+    ASSERT_EQ(f.overlaps(a, b, r), full) << trial;
+    ASSERT_EQ(f.contact(a, b, r, kInf).overlapped(), full) << trial;
+    (v.turn == 0.0 ? straight : turning) += 1;
+    overlaps += full;
+    if (!full && f.contact(a, b, r, kInf).min_clearance < 0.01) ++near_misses;
+  }
+  EXPECT_GT(overlaps, 3000);
+  EXPECT_GT(near_misses, 500);
+  EXPECT_EQ(straight, 10000);
+  // And the standing case the POMDP's collides() asks: a still footprint, still discs.
+  VehicleSweep still;
+  still.duration = 1.0 / 3.0;
+  const SweptFootprint f(still);
+  for (const double gap : {-1e-3, -1e-12, 0.0, 1e-12, 1e-3}) {
+    const Vec2 p(0.0, still.half_width + 0.3 + gap);
+    EXPECT_EQ(f.overlaps(p, p, 0.3), f.contact(p, p, 0.3, -kInf).overlapped()) << gap;
+  }
+}
+
 TEST(SweptContact, FindsAnOverlapBetweenTheStepEnds) {
   // A disc crossing the front-left corner of a standing footprint at 2 m/s, 0.28 m from it.
   VehicleSweep v;

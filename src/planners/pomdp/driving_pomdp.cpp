@@ -91,15 +91,10 @@ models::VehicleSweep DrivingPomdp::sweep(const sim::Pose& start, const sim::Pose
 }
 
 bool DrivingPomdp::collides(const State& s) const {
-  const models::VehicleSweep still = sweep(pose_of(s), pose_of(s), 0.0);
-  for (const auto& p : s.pedestrians) {
-    if (models::swept_contact(still, p.position, p.position, p.radius + params_.collision_margin,
-                              -std::numeric_limits<double>::infinity())
-            .overlapped()) {
-      return true;
-    }
-  }
-  return false;
+  const models::SweptFootprint still(sweep(pose_of(s), pose_of(s), 0.0));
+  return std::any_of(s.pedestrians.begin(), s.pedestrians.end(), [&](const Pedestrian& p) {
+    return still.overlaps(p.position, p.position, p.radius + params_.collision_margin);
+  });
 }
 
 bool DrivingPomdp::at_goal(const State& s) const { return s.arc >= goal_arc_; }
@@ -185,9 +180,7 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, double vehicle_normal, int acti
   if (speed > scenario_.simulation.collision_speed) {
     for (std::size_t i = 0; i < s.pedestrians.size() && !hit; ++i) {
       const Pedestrian& p = s.pedestrians[i];
-      hit = motion.contact(starts[i], p.position, p.radius + params_.collision_margin,
-                           -std::numeric_limits<double>::infinity())
-                .overlapped();
+      hit = motion.overlaps(starts[i], p.position, p.radius + params_.collision_margin);
     }
   }
   const bool goal = !hit && at_goal(s);
