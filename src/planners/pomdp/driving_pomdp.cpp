@@ -161,7 +161,7 @@ void DrivingPomdp::move_pedestrians(State& s, std::span<const double> normals, S
 }
 
 StepOutcome DrivingPomdp::move_vehicle(State& s, double vehicle_normal, int action,
-                                       const std::vector<sim::Vec2>& starts, bool observe) const {
+                                       const std::vector<sim::Vec2>& starts) const {
   const auto& veh = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
   const double speed = sim::noisy_speed(
@@ -186,16 +186,22 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, double vehicle_normal, int acti
   const bool goal = !hit && at_goal(s);
   out.reward = reward(speed, action, hit, goal);
   out.terminal = hit || goal;
-  if (!observe) return out;
-  // Observation hash.
-  std::uint64_t h = mix64(static_cast<std::uint64_t>(models::round_half_away(s.arc / 0.5)));
-  h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(speed / dv_)));
+  return out;
+}
+
+std::uint64_t DrivingPomdp::crowd_observation(const State& s) const {
+  std::uint64_t h = 0;
   for (const auto& p : s.pedestrians) {
     h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(p.position.x() / params_.observation_cell)));
     h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(p.position.y() / params_.observation_cell)));
   }
-  out.observation = h;
-  return out;
+  return h;
+}
+
+std::uint64_t DrivingPomdp::observation(const State& s, std::uint64_t crowd) const {
+  std::uint64_t h = mix64(static_cast<std::uint64_t>(models::round_half_away(s.arc / 0.5)));
+  h = derive_seed(h, static_cast<std::uint64_t>(models::round_half_away(s.speed / dv_)));
+  return derive_seed(h, crowd);
 }
 
 double DrivingPomdp::advance_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const {
@@ -221,21 +227,26 @@ double DrivingPomdp::advance_pedestrians(State& s, std::uint64_t random, Scratch
 
 StepOutcome DrivingPomdp::step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
   const double vehicle_normal = advance_pedestrians(s, random, scratch, false);
-  return move_vehicle(s, vehicle_normal, action, scratch.starts);
+  StepOutcome out = move_vehicle(s, vehicle_normal, action, scratch.starts);
+  out.observation = observation(s, crowd_observation(s));
+  return out;
 }
 
 StepOutcome DrivingPomdp::rollout_step(State& s, std::uint64_t random, int action, Scratch& scratch) const {
   const double vehicle_normal = advance_pedestrians(s, random, scratch, true);
-  return move_vehicle(s, vehicle_normal, action, scratch.starts, false);
+  return move_vehicle(s, vehicle_normal, action, scratch.starts);  // rollouts need no observation
 }
 
 void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                                 Scratch& scratch) const {
   next[0] = s;
   const double vehicle_normal = advance_pedestrians(next[0], random, scratch, false);
+  // The pedestrians end where they do under every action: their half of the observation once.
+  const std::uint64_t crowd = crowd_observation(next[0]);
   for (int a = num_actions() - 1; a >= 0; --a) {
     if (a > 0) next[a] = next[0];
     out[a] = move_vehicle(next[a], vehicle_normal, a, scratch.starts);
+    out[a].observation = observation(next[a], crowd);
   }
 }
 

@@ -14,7 +14,8 @@
 // Reward (the paper's): collision -1000 (v^2 + 0.5) (terminal); goal 0 (terminal); otherwise
 // (v - v_max)/v_max per step and -0.1 for ACCELERATE or DECELERATE. Discount 0.95.
 // Observation: the vehicle's arc (0.5 m cells) and speed step, and each pedestrian's position in
-// `observation_cell` cells, hashed to 64 bits.
+// `observation_cell` cells, hashed to 64 bits (the pedestrians' part once per step: it is the
+// same under every action).
 #pragma once
 
 #include <cstdint>
@@ -164,9 +165,14 @@ class DrivingPomdp {
   /// The pedestrians' half of the step with stream value `random`, from the memo when the crowd
   /// model allows it and it holds the move; returns the vehicle's normal for the other half.
   double advance_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const;
-  /// `observe`: compute the observation (rollouts need only the reward and the end).
+  /// The reward and the end; the observation is left to the caller (rollouts need none).
   StepOutcome move_vehicle(State& s, double vehicle_normal, int action,
-                           const std::vector<sim::Vec2>& starts, bool observe = true) const;
+                           const std::vector<sim::Vec2>& starts) const;
+  /// The observation's pedestrian half: each position's cell, in order.
+  std::uint64_t crowd_observation(const State& s) const;
+  /// The observation of `s`: the vehicle's arc and speed cells, then `crowd`
+  /// (crowd_observation(s), which the actions of one step share).
+  std::uint64_t observation(const State& s, std::uint64_t crowd) const;
 
   const sim::Scenario& scenario_;
   const models::MotionModel& model_;
