@@ -83,7 +83,10 @@ models::VehicleSweep DrivingPomdp::sweep(const sim::Pose& start, const sim::Pose
   v.position = start.position;
   v.heading = start.heading;
   v.distance = distance;
-  v.turn = std::remainder(end.heading - start.heading, 2.0 * M_PI);
+  // remainder(d, 2 pi) is d itself for |d| <= pi (exactly; a half goes to the even multiple, 0):
+  // the library call only for the rare wrap across +-pi.
+  const double turn = end.heading - start.heading;
+  v.turn = std::fabs(turn) <= M_PI ? turn : std::remainder(turn, 2.0 * M_PI);
   v.duration = scenario_.simulation.planner_period;
   v.half_length = 0.5 * scenario_.vehicle.length;
   v.half_width = 0.5 * scenario_.vehicle.width;
