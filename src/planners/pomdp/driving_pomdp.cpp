@@ -136,7 +136,9 @@ void DrivingPomdp::move_pedestrians(State& s, std::span<const double> normals, S
       for (std::size_t k = 0; k < others_.size(); ++k) scratch.vehicles.push_back(other_at(k, s.step));
       view.vehicles = scratch.vehicles;
     }
-    if (rollout && params_.rollout_model_range < std::numeric_limits<double>::infinity()) {
+    // (A model whose agents move independently ignores the marks: none to make.)
+    if (rollout && params_.rollout_model_range < std::numeric_limits<double>::infinity() &&
+        !model_.agents_independent()) {
       const models::Footprint footprint(va);
       scratch.simulated.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
