@@ -275,15 +275,26 @@ class Despot {
       job.upper = w * model_->upper_bound(states_[static_cast<std::size_t>(job.particle)]);
     };
     const std::size_t n = bound_jobs_.size();
+    // Run in scenario order: an expansion's children hold one particle of each scenario per
+    // action, and those siblings' rollouts replay the same streams from the same state but for
+    // the vehicle, one after the other (a model may keep what they share: the driving POMDP's
+    // crowd memo). Each job's result depends on its particle alone, so any order gives the same
+    // bounds; they are summed in node order below.
+    job_order_.resize(n);
+    for (std::size_t j = 0; j < n; ++j) job_order_[j] = j;
+    std::stable_sort(job_order_.begin(), job_order_.end(), [this](std::size_t a, std::size_t b) {
+      return scenario_of_[static_cast<std::size_t>(bound_jobs_[a].particle)] <
+             scenario_of_[static_cast<std::size_t>(bound_jobs_[b].particle)];
+    });
     if (parallel(n)) {
       // Dynamic: the jobs differ in cost (a continued rollout simulates one step, a fresh one up
       // to rollout_depth), and with a handful of them a static split leaves one thread idle.
 #pragma omp parallel for num_threads(params_.threads) schedule(dynamic, 1)
-      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], omp_get_thread_num());
+      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[job_order_[j]], omp_get_thread_num());
     } else {  // without OpenMP's loop: its per-iteration cost shows in cheap models (RockSample)
       // Thread 0 of this search, named explicitly: outside a region of its own,
       // omp_get_thread_num() is the caller's (a bench running trials in parallel).
-      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[j], 0);
+      for (std::size_t j = 0; j < n; ++j) bound(bound_jobs_[job_order_[j]], 0);
     }
     for (auto& c : rollout_steps_counted_) {
       rollout_steps_ += c;
@@ -574,6 +585,7 @@ class Despot {
     double lower, upper;
   };
   std::vector<BoundJob> bound_jobs_;
+  std::vector<std::size_t> job_order_;  ///< init_bounds()'s order of running them.
   std::vector<double> discount_pow_;
   std::vector<int> parts_;  ///< expand()'s copy of the node's particles.
   /// Observation -> child node of one action node, rebuilt per action of an expansion: open
