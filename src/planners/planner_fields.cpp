@@ -18,10 +18,12 @@ using sim::in;
 /// The driving planners' search at the paper's K = 100 scenarios, with a fixed 100 trials per
 /// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
 /// any thread count; `trials=0` searches for time_per_move instead. Rollouts keep their 6 steps;
-/// in them (the lower bound only: the tree keeps the full model) pedestrians farther than 1 m
-/// from the footprint walk by Pref-Vel. Against the paper's budget at 100 trials per scenario
-/// every interval overlaps (docs/PERFORMANCE.md). Tried and withdrawn before: 3-step rollouts
-/// with 3 m, under which POMDP-Pref-Vel stood still from the start before the stationary crowd.
+/// in them (the lower bound only: the tree keeps the full model) pedestrians walk by Pref-Vel
+/// unless they touch the footprint (rollout_model_range 0). Measured on the whole 300-trial
+/// table against 1 m, the default before: the same success and collision rates, the standing
+/// crowd crossed sooner (its travel time now agrees with the paper's budget's, where 1 m's did
+/// not), the table about a third cheaper (docs/PERFORMANCE.md). Tried and withdrawn before:
+/// 3-step rollouts with 3 m, under which POMDP-Pref-Vel stood still before the stationary crowd.
 PomdpConfig pomdp_defaults(std::string motion_model) {
   PomdpConfig c;
   c.despot.scenarios = 100;
@@ -33,7 +35,7 @@ PomdpConfig pomdp_defaults(std::string motion_model) {
   // With threads > 1: a rollout costs tens of microseconds, a fork a few, so even the three
   // rollouts of a one-particle node's expansion (most nodes below the root) are shared.
   c.despot.parallel_min_particles = 2;
-  c.pomdp.rollout_model_range = 1.0;
+  c.pomdp.rollout_model_range = 0.0;
   c.motion_model = std::move(motion_model);
   return c;
 }
@@ -81,9 +83,10 @@ sim::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model)
                 "keeps a speed that stops rollout_stop_margin short of them"),
       F::number("rollout_stop_margin", "m", in(0.0, 10.0), [](auto& c) -> auto& { return c.pomdp.stop_margin; },
                 "stop-short's margin"),
-      F::number("rollout_model_range", "m", above(0.0, 1000.0),
+      F::number("rollout_model_range", "m", in(0.0, 1000.0),
                 [](auto& c) -> auto& { return c.pomdp.rollout_model_range; },
-                "in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; inf: exact)")
+                "in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; 0: all but "
+                "those touching it; inf: exact)")
           .infinity_allowed(),
       F::number("belief_sigma", "m/s", above(0.0, 10.0), [](auto& c) -> auto& { return c.belief.sigma; },
                 "spread of observed velocities around an intention's prediction"),

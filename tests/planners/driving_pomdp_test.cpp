@@ -402,6 +402,29 @@ TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
   EXPECT_NEAR((s3.pedestrians[1].velocity - expected).norm(), 0.0, 1e-12);
 }
 
+TEST(DrivingPomdp, AZeroModelRangeMovesOnlyThoseTouchingTheFootprintByTheModel) {
+  const sim::Scenario s = sparse_scene("porca");
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams exact;
+  planners::DrivingPomdpParams zero = exact;
+  zero.rollout_model_range = 0.0;
+  const planners::DrivingPomdp a(s, *model, path, exact), b(s, *model, path, zero);
+  planners::DrivingPomdp::State st;
+  st.speed = 0.5;
+  // The footprint's front is at x = 0.77: pedestrian 0 overlaps it by 0.17 m, pedestrian 1 is
+  // 0.05 m clear of it, walking into it.
+  st.pedestrians = {{{0.9, 0.0}, {-0.5, 0}, 1.0, 0.3, 0}, {{1.12, 0.6}, {-0.6, -0.3}, 1.0, 0.3, 0}};
+  planners::DrivingPomdp::Scratch scratch;
+  auto s1 = st, s2 = st;
+  a.step(s1, 7, 1, scratch);
+  b.rollout_step(s2, 7, 1, scratch);
+  EXPECT_EQ(s1.pedestrians[0].velocity, s2.pedestrians[0].velocity);
+  const sim::Vec2 expected = (s.goals[0] - st.pedestrians[1].position).normalized() * 1.2;
+  EXPECT_NEAR((s2.pedestrians[1].velocity - expected).norm(), 0.0, 1e-12);
+  EXPECT_GT((s1.pedestrians[1].velocity - expected).norm(), 1e-3);  // the model would not walk straight
+}
+
 class ReusedSearch : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ReusedSearch, WithItsTablesSearchesAsAFreshOne) {

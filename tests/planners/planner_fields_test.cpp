@@ -108,7 +108,13 @@ TEST(PlannerFields, InfinityIsAllowedWhereTheTableSaysSo) {
   p.add("pomdp-porca.rollout_model_range=inf");
   const auto c = planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {});
   EXPECT_TRUE(std::isinf(c.pomdp.rollout_model_range));
-  EXPECT_EQ(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range, 1.0);
+  EXPECT_EQ(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range, 0.0);
+  planners::PlannerParams zero, negative;
+  zero.add("pomdp-porca.rollout_model_range=0");
+  EXPECT_EQ(planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", zero, {}).pomdp.rollout_model_range,
+            0.0);
+  negative.add("pomdp-porca.rollout_model_range=-0.1");
+  EXPECT_THROW(planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", negative, {}), InputError);
   planners::PlannerParams q;
   q.add("reactive.d_near=inf");
   EXPECT_THROW(planners::read_params(planners::reactive_fields(), "reactive", q, {}), InputError);

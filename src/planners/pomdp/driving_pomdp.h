@@ -70,15 +70,16 @@ struct DrivingPomdpParams {
   double stop_margin = 0.2;
   /// m: the corridor of that rule, beyond the footprint's half width plus the pedestrian's radius.
   double corridor_margin = 0.3;
-  /// m, > 0 or infinity: in rollouts (the lower bound only; the tree always uses the full model),
-  /// pedestrians farther than this from the footprint walk straight to their intention
+  /// m, [0, 1000] or infinity: in rollouts (the lower bound only; the tree always uses the full
+  /// model), pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
   /// Infinity (this struct's default): rollouts use the full model, the exact DESPOT lower bound.
-  /// A finite range is an approximation; the POMDP planners' default is 1 m (planner_fields.cpp):
-  /// with 6-step rollouts at K = 100 / 100 it made plaza decisions about 2.8x faster and matched
-  /// the paper's budget within every 95 % interval (docs/PERFORMANCE.md). Trade-off: the smaller,
-  /// the cheaper the rollouts and the more of PORCA's 1.5 m responsibility ramp they leave out
-  /// (the tree keeps it); 3 m covers the ramp and is 1.2x faster than exact.
+  /// 0 (the POMDP planners' default, planner_fields.cpp): only people touching the footprint run
+  /// the model. Trade-off: the smaller, the cheaper the rollouts (1 m made plaza decisions 2.8x
+  /// faster than exact, 0 another 1.2-1.5x) and the more pessimistic they are near people:
+  /// walkers walk into the vehicle, and people standing who began to step aside in the tree stop
+  /// where they are. Measured on the whole table (docs/PERFORMANCE.md): at 0 and at 1 m success
+  /// and collisions agree; at 0 the standing crowd is crossed sooner, as at the paper's budget.
   double rollout_model_range = std::numeric_limits<double>::infinity();
 };
 
