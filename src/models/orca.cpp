@@ -165,6 +165,16 @@ AgentUpdate Orca::choose_velocity(const Agent& agent, std::span<const Line> line
 void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
                    ModelWorkspace& ws) const {
   const std::size_t n = crowd.agents.size();
+  if (!crowd.simulated.empty() &&
+      std::none_of(crowd.simulated.begin(), crowd.simulated.end(), [](unsigned char s) { return s != 0; })) {
+    // Nobody to simulate (most rollout steps under the POMDP's model range): no index either.
+    // The tree's permutation then skips this step, which can only reorder neighbours at exactly
+    // equal distances in later steps, as the history of a workspace already does across threads.
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = {preferred_velocity_within_max(crowd.agents[i]), crowd.agents[i].patience, true};
+    }
+    return;
+  }
   ws.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) ws.positions[i] = crowd.agents[i].position;
   ws.tree.build(ws.positions);

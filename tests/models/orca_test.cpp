@@ -138,6 +138,34 @@ TEST(Orca, AgentOrderDoesNotMatter) {
   }
 }
 
+TEST(Orca, UnmarkedAgentsWalkByPrefVelAndTheMarkedAsWithoutMarks) {
+  // CrowdView::simulated: an agent marked 0 takes its preferred velocity within max_speed; one
+  // marked 1 the model's answer with everybody as neighbours; with nobody marked the step
+  // builds no index (the rollouts' common case) and still gives every agent its Pref-Vel.
+  std::mt19937_64 rng(23);
+  const ObstacleSet obstacles(two_boxes());
+  const Orca orca;
+  const Porca porca;
+  for (const Orca* model : {&orca, static_cast<const Orca*>(&porca)}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const std::vector<Agent> agents = random_crowd(rng, 20);
+      std::vector<unsigned char> some(agents.size()), none(agents.size(), 0);
+      for (std::size_t i = 0; i < some.size(); ++i) some[i] = (i + static_cast<std::size_t>(trial)) % 3 == 0;
+      ModelWorkspace ws_all, ws_marks;
+      std::vector<AgentUpdate> all(agents.size()), marked(agents.size()), unmarked(agents.size());
+      model->compute(CrowdView{agents, &obstacles, {}}, 0.1, all, ws_all);
+      model->compute(CrowdView{agents, &obstacles, {}, none}, 0.1, unmarked, ws_marks);
+      model->compute(CrowdView{agents, &obstacles, {}, some}, 0.1, marked, ws_marks);
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        const Vec2 pref = preferred_velocity_within_max(agents[i]);
+        EXPECT_EQ(unmarked[i].velocity, pref) << model->name() << " " << i;
+        EXPECT_EQ(unmarked[i].patience, agents[i].patience);
+        EXPECT_EQ(marked[i].velocity, some[i] ? all[i].velocity : pref) << model->name() << " " << i;
+      }
+    }
+  }
+}
+
 TEST(Orca, DeterministicAndThreadCountIndependent) {
   std::mt19937_64 rng(5);
   const std::vector<Agent> start = random_crowd(rng, 600);
