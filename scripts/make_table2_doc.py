@@ -137,9 +137,11 @@ def budget():
         return "at the defaults of its version (docs/PLANNERS.md)"
     same = all(params.get(k.replace("pomdp-porca.", "pomdp-pref-vel.")) == x
                for k, x in params.items() if k.startswith("pomdp-porca."))
+    model_range = get('rollout_model_range', '?')
+    walkers = ("pedestrians not touching the footprint" if model_range in ("0", "0.0")
+               else f"pedestrians beyond {model_range} m of the footprint")
     text = (f"K = {get('scenarios', '?')} scenarios for {get('trials', '?')} DESPOT trials per decision, "
-            f"rollouts of {get('rollout_depth', '?')} steps with pedestrians beyond "
-            f"{get('rollout_model_range', '?')} m of the footprint walking by Pref-Vel in them")
+            f"rollouts of {get('rollout_depth', '?')} steps with {walkers} walking by Pref-Vel in them")
     return text + (" (both POMDP planners)" if same else " (POMDP-PORCA; POMDP-Pref-Vel: see the manifest)")
 
 
