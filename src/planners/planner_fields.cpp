@@ -81,6 +81,16 @@ sim::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model)
                 },
                 "the rollouts' default policy: brake-near decelerates within 3 m of a pedestrian ahead, stop-short "
                 "keeps a speed that stops rollout_stop_margin short of them"),
+      F::choice("leaf_value", {"keep-speed", "resume"},
+                [](const PomdpConfig& c) {
+                  return std::string(c.pomdp.leaf == DrivingPomdpParams::LeafValue::kResume ? "resume" : "keep-speed");
+                },
+                [](PomdpConfig& c, const std::string& w) {
+                  c.pomdp.leaf = w == "resume" ? DrivingPomdpParams::LeafValue::kResume
+                                               : DrivingPomdpParams::LeafValue::kKeepSpeed;
+                },
+                "the value after a truncated rollout: keep-speed keeps its last speed to the goal, resume "
+                "accelerates at once to v_max (the upper bound's value from there)"),
       F::number("rollout_stop_margin", "m", in(0.0, 10.0), [](auto& c) -> auto& { return c.pomdp.stop_margin; },
                 "stop-short's margin"),
       F::number("rollout_model_range", "m", in(0.0, 1000.0),

@@ -38,6 +38,12 @@ sim::Scenario sparse_scene(const std::string& model) {
   return scenario_from(j);
 }
 
+/// The corridor with one person standing 5 m off the path: a scene for the rollout policy's
+/// and the leaf value's rules, which read only the states they are given.
+sim::Scenario one_standing_scene() {
+  return scenario_from(corridor_json(json::parse(R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+}
+
 class OneClock : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OneClock, ThePomdpsNoiseFreeStepIsTheWorldsStep) {
@@ -308,8 +314,7 @@ namespace porca::testing {
 namespace {
 
 TEST(DrivingPomdp, TheBrakeNearRolloutPolicyBrakesWithinThreeMetres) {
-  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
-      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto s = one_standing_scene();
   const auto model = models::make_motion_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});  // the default policy
@@ -322,9 +327,27 @@ TEST(DrivingPomdp, TheBrakeNearRolloutPolicyBrakesWithinThreeMetres) {
   EXPECT_EQ(pomdp.default_action(st), 0);
 }
 
+TEST(DrivingPomdp, TheLeafValueKeepsTheSpeedOrResumesFullSpeed) {
+  const auto s = one_standing_scene();
+  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams resume;
+  resume.leaf = planners::DrivingPomdpParams::LeafValue::kResume;
+  const planners::DrivingPomdp keep_speed(s, *model, path, {}), resuming(s, *model, path, resume);
+  planners::DrivingPomdp::State st;
+  st.arc = 4.0;
+  for (const double v : {0.0, 0.33, 0.68, 1.0}) {
+    st.speed = v;
+    EXPECT_EQ(resuming.leaf_value(st), resuming.upper_bound(st)) << v;
+    EXPECT_LE(keep_speed.leaf_value(st), resuming.leaf_value(st) + 1e-12) << v;
+  }
+  st.speed = 0.68;  // braked for someone: charged that speed to the goal, about -4.7 discounted
+  EXPECT_LT(keep_speed.leaf_value(st), -3.0);
+  EXPECT_GT(resuming.leaf_value(st), -1.0);
+}
+
 TEST(DrivingPomdp, TheStatesPoseFollowsItsArc) {
-  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
-      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto s = one_standing_scene();
   const auto model = models::make_motion_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {8, 0}, {8, 8}});  // a corner: the heading changes with the arc
   const planners::DrivingPomdp pomdp(s, *model, path, {});
@@ -345,8 +368,7 @@ TEST(DrivingPomdp, TheStatesPoseFollowsItsArc) {
 }
 
 TEST(DrivingPomdp, TheStopShortRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
-  const auto s = scenario_from(corridor_json(nlohmann::json::parse(
-      R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
+  const auto s = one_standing_scene();
   const auto model = models::make_motion_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams params;

@@ -274,6 +274,7 @@ double DrivingPomdp::upper_bound(const State& s) const {
 }
 
 double DrivingPomdp::leaf_value(const State& s) const {
+  if (params_.leaf == DrivingPomdpParams::LeafValue::kResume) return upper_bound(s);
   // After a truncated rollout: keep the current speed to the goal without incident.
   const double vmax = scenario_.vehicle.max_speed;
   const double r = (s.speed - vmax) / vmax;

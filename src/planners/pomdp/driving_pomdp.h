@@ -64,6 +64,16 @@ struct DrivingPomdpParams {
   ///    the way, into the range where PORCA pedestrians give way; measured in docs/TABLE2.md.
   enum class RolloutPolicy { kBrakeNear, kStopShort };
   RolloutPolicy rollout_policy = RolloutPolicy::kBrakeNear;
+  /// The value after a truncated rollout (the lower bound's tail):
+  ///  - kKeepSpeed: the rollout's last speed kept to the goal without incident (the default).
+  ///    A rollout that ends braking for someone beside the path is charged that slow speed to
+  ///    the goal, which can make waiting out of the braking zone look better than progress
+  ///    (docs/PERFORMANCE.md, trial 38).
+  ///  - kResume: accelerating at once to v_max without incident, the upper bound's value from
+  ///    the rollout's end: no charge for a brake that ends with the rollout, none either for
+  ///    someone who would still be in the way.
+  enum class LeafValue { kKeepSpeed, kResume };
+  LeafValue leaf = LeafValue::kKeepSpeed;
   /// m: kBrakeNear's distance ahead of the footprint.
   double close_ahead = 3.0;
   /// m: kStopShort's margin. Small: creeps close; large: stops far off.
