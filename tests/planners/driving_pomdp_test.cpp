@@ -341,7 +341,7 @@ TEST(DrivingPomdp, TheLeafValueKeepsTheSpeedOrResumesFullSpeed) {
     EXPECT_EQ(resuming.leaf_value(st), resuming.upper_bound(st)) << v;
     EXPECT_LE(keep_speed.leaf_value(st), resuming.leaf_value(st) + 1e-12) << v;
   }
-  st.speed = 0.68;  // braked for someone: charged that speed to the goal, about -4.7 discounted
+  st.speed = 0.68;  // braked for someone: keep-speed charges that speed all the way to the goal
   EXPECT_LT(keep_speed.leaf_value(st), -3.0);
   EXPECT_GT(resuming.leaf_value(st), -1.0);
 }
