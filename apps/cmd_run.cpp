@@ -54,8 +54,18 @@ void run_one(const RunOptions& o) {
     }
   }
   if (o.speed > 0) {
-    if (o.planner != "const-speed") throw InputError("--speed: only for --planner const-speed");
-    params.set("const-speed.speed", format_double(o.speed));
+    // Shorthand for --param PLANNER.speed=V, for the planners that have a speed parameter.
+    std::string with_speed;
+    bool has_speed = false;
+    for (const planners::PlannerSpec* spec : planners::planner_specs()) {
+      for (const auto& param : spec->params) {
+        if (param.name != "speed") continue;
+        with_speed += (with_speed.empty() ? "" : ", ") + spec->name;
+        has_speed = has_speed || spec->name == o.planner;
+      }
+    }
+    if (!has_speed) throw InputError("--speed: only for a planner with a speed parameter (" + with_speed + ")");
+    params.set(o.planner + ".speed", format_double(o.speed));
   }
   const std::uint64_t seed =
       o.bench_trial >= 0 ? trial_seed(o.base_seed, scenario->name, static_cast<std::uint64_t>(o.bench_trial)) : o.seed;
@@ -97,10 +107,10 @@ void list() {
     }
     std::cout << "scenario  " << std::filesystem::path(f).stem().string() << "  " << desc << "\n";
   }
-  for (const auto& p : planners::planner_infos()) {
-    std::cout << "planner   " << p.name << "  " << p.summary << "\n";
-    for (const auto& param : p.params) {
-      std::cout << "            --param " << p.name << "." << param.name << "  " << sim::describe_field(param) << "\n";
+  for (const planners::PlannerSpec* p : planners::planner_specs()) {
+    std::cout << "planner   " << p->name << "  " << p->summary << "\n";
+    for (const auto& param : p->params) {
+      std::cout << "            --param " << p->name << "." << param.name << "  " << sim::describe_field(param) << "\n";
     }
   }
   for (const auto m : models::motion_model_names()) {
@@ -122,7 +132,7 @@ void add_run_commands(CLI::App& app) {
       ->excludes(seed);
   run->add_option("--base-seed", o->base_seed, "The --seed of the bench run that --bench-trial refers to (default 1)");
   run->add_option("--trace", o->trace, "Write every step of the trial to this JSON file");
-  run->add_option("--speed", o->speed, "const-speed's speed, m/s (same as --param const-speed.speed=V)")
+  run->add_option("--speed", o->speed, "the planner's speed, m/s, for planners with a speed parameter (same as --param PLANNER.speed=V)")
       ->check(CLI::PositiveNumber);
   run->add_option("--param", o->params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
   run->add_option("--set", o->set,

@@ -10,6 +10,7 @@
 #include "bench/stats.h"
 #include "models/model_registry.h"
 #include "planners/const_speed.h"
+#include "planners/registry.h"
 #include "planners/pomdp/belief.h"
 #include "planners/trial_setup.h"
 #include "sim/input_error.h"
@@ -129,7 +130,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   out["seed"] = c.seed;
   out["model"] = c.model;
   out["sigma"] = c.sigma;
-  out["vehicle"] = "const-speed at vehicle.default_speed";
+  out["vehicle"] = std::string(planners::kRecordingPlanner) + " at vehicle.default_speed";
   out["likelihoods"] = nlohmann::json::array();
   const std::size_t nh = c.horizons.size();
   for (std::size_t b = 0; b < std::size(kLikelihoods); ++b) {

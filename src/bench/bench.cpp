@@ -145,7 +145,7 @@ std::vector<Job> pending(const BenchPlan& plan, const TrialStore& store, int pha
 }
 
 /// The local runner: jobs across threads (OpenMP, dynamic: trials differ 1000x in cost).
-void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedTable& speeds, int threads,
+void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const MatchedValues& matched, int threads,
                TrialStore& store, Progress& progress) {
   std::string error;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
@@ -153,7 +153,7 @@ void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedT
     const Job& job = jobs[k];
     const std::string& name = plan.scenarios()[job.scenario]->name;
     try {
-      const auto [line, r] = plan.run_job(job, speeds);
+      const auto [line, r] = plan.run_job(job, plan.matched_value(job, matched));
       store.add(line, name, job.planner, job.trial, r);
 #pragma omp critical(porca_bench_progress)
       progress.tick();
@@ -167,16 +167,16 @@ void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedT
 
 /// Runs the jobs with the chosen runner; on failure the manifest says so (finished trials stay:
 /// --resume continues once the cause is fixed).
-void execute(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedTable& speeds, int threads,
+void execute(const BenchPlan& plan, const std::vector<Job>& jobs, const MatchedValues& matched, int threads,
              MpiMaster* mpi, TrialStore& store, Progress& progress, nlohmann::json& manifest) {
   try {
     if (mpi) {
-      mpi->run(jobs, speeds, [&](const Job& j, const std::string& line, const sim::TrialResult& r) {
+      mpi->run(jobs, matched, [&](const Job& j, const std::string& line, const sim::TrialResult& r) {
         store.add(line, plan.scenarios()[j.scenario]->name, j.planner, j.trial, r);
         progress.tick();
       });
     } else {
-      run_local(plan, jobs, speeds, threads, store, progress);
+      run_local(plan, jobs, matched, threads, store, progress);
     }
   } catch (const InputError& e) {
     manifest["status"] = "failed";
@@ -187,7 +187,7 @@ void execute(const BenchPlan& plan, const std::vector<Job>& jobs, const SpeedTab
 }
 
 /// Table II from the store, in plan order: summary.json, summary.csv, the manifest completed.
-nlohmann::json finish(const BenchPlan& plan, TrialStore& store, const SpeedTable& speeds, nlohmann::json& manifest,
+nlohmann::json finish(const BenchPlan& plan, TrialStore& store, const MatchedValues& matched, nlohmann::json& manifest,
                       std::chrono::steady_clock::time_point wall_start, bool resumed) {
   std::vector<sim::TrialResult> results;
   std::vector<std::pair<std::string, std::string>> order;
@@ -199,16 +199,24 @@ nlohmann::json finish(const BenchPlan& plan, TrialStore& store, const SpeedTable
   }
   nlohmann::json summary = summarize(results, order);
   for (auto& row : summary["rows"]) {
-    if (row["planner"] == "const-speed") {
-      const std::string sn = row["scenario"];
-      row["const_speed"] = speeds.count(sn) ? nlohmann::json(speeds.at(sn)) : nlohmann::json(nullptr);
-    }
+    const auto& m = planners::planner_spec(row["planner"].get<std::string>()).matched;
+    if (!m) continue;
+    const auto values = matched.find(row["planner"].get<std::string>());
+    const std::string sn = row["scenario"];
+    row[m->key] = values != matched.end() && values->second.count(sn) ? nlohmann::json(values->second.at(sn))
+                                                                      : nlohmann::json(nullptr);
   }
   if (plan.config().contains("extra")) summary["extra"] = plan.config()["extra"];
   store.write("summary.json", summary.dump(2) + "\n");
   store.write("summary.csv", summary_csv(summary));
   manifest["status"] = "complete";
-  manifest["const_speed_speeds"] = speeds;
+  for (const planners::PlannerSpec* p : planners::planner_specs()) {
+    // Recorded for every planner with a matched parameter (empty when not matched in this run).
+    if (!p->matched) continue;
+    const auto values = matched.find(p->name);
+    manifest[matched_values_key(*p->matched)] =
+        values != matched.end() ? nlohmann::json(values->second) : nlohmann::json::object();
+  }
   manifest["finished"] = static_cast<long long>(std::time(nullptr));
   manifest["wall_time_s_this_invocation"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -250,11 +258,11 @@ nlohmann::json run_bench(const BenchConfig& c) {
     store.write_manifest(manifest);
     return {{"shard", shard.text()}, {"trials", store.size()}};
   }
-  const SpeedTable speeds =
-      plan.matched_speeds([&](const std::string& s, const std::string& p, long long i) { return store.find(s, p, i); });
-  execute(plan, pending(plan, store, 1, shard), speeds, threads, master.get(), store, progress, manifest);
+  const MatchedValues matched =
+      plan.matched_values([&](const std::string& s, const std::string& p, long long i) { return store.find(s, p, i); });
+  execute(plan, pending(plan, store, 1, shard), matched, threads, master.get(), store, progress, manifest);
   if (master) master->stop();
-  return finish(plan, store, speeds, manifest, wall_start, c.resume);
+  return finish(plan, store, matched, manifest, wall_start, c.resume);
 }
 
 nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool show_progress) {
@@ -358,10 +366,10 @@ nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::str
   manifest["merged_from"] = dirs;
   store.write_manifest(manifest);
   Progress progress(plan.total_jobs(), static_cast<long long>(store.size()), show_progress);
-  const SpeedTable speeds =
-      plan.matched_speeds([&](const std::string& s, const std::string& p, long long i) { return store.find(s, p, i); });
-  execute(plan, pending(plan, store, 1, Shard{}), speeds, omp_get_max_threads(), nullptr, store, progress, manifest);
-  return finish(plan, store, speeds, manifest, wall_start, false);
+  const MatchedValues matched =
+      plan.matched_values([&](const std::string& s, const std::string& p, long long i) { return store.find(s, p, i); });
+  execute(plan, pending(plan, store, 1, Shard{}), matched, omp_get_max_threads(), nullptr, store, progress, manifest);
+  return finish(plan, store, matched, manifest, wall_start, false);
 }
 
 }  // namespace porca::bench

@@ -27,7 +27,9 @@ std::string read_text(const std::string& path) {
 std::vector<std::pair<std::string, std::string>> field_tables() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [name, specs] : sim::scenario_field_specs()) out.emplace_back(name, sim::markdown_table(specs));
-  for (const auto& p : planners::planner_infos()) out.emplace_back("planner." + p.name, sim::markdown_table(p.params));
+  for (const planners::PlannerSpec* p : planners::planner_specs()) {
+    out.emplace_back("planner." + p->name, sim::markdown_table(p->params));
+  }
   return out;
 }
 

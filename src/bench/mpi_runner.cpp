@@ -27,7 +27,7 @@ MpiSession::MpiSession(bool enable) {
 }
 MpiSession::~MpiSession() = default;
 MpiMaster::MpiMaster(const BenchPlan& plan) : plan_(plan) {}
-void MpiMaster::run(const std::vector<Job>&, const SpeedTable&, const Sink&) { throw std::logic_error("no MPI"); }
+void MpiMaster::run(const std::vector<Job>&, const MatchedValues&, const Sink&) { throw std::logic_error("no MPI"); }
 void MpiMaster::stop() {}
 void run_mpi_worker(const BenchPlan&) { throw std::logic_error("no MPI"); }
 
@@ -103,7 +103,7 @@ MpiMaster::MpiMaster(const BenchPlan& plan) : plan_(plan) {
   workers_ = size - 1;
 }
 
-void MpiMaster::run(const std::vector<Job>& jobs, const SpeedTable& speeds, const Sink& sink) {
+void MpiMaster::run(const std::vector<Job>& jobs, const MatchedValues& matched, const Sink& sink) {
   const auto& planners = plan_.planners();
   std::vector<Job> running(static_cast<std::size_t>(workers_) + 1);
   std::vector<char> parked(static_cast<std::size_t>(workers_) + 1, 0);
@@ -119,8 +119,7 @@ void MpiMaster::run(const std::vector<Job>& jobs, const SpeedTable& speeds, cons
       m.scenario = static_cast<std::int64_t>(job.scenario);
       m.planner = std::find(planners.begin(), planners.end(), job.planner) - planners.begin();
       m.trial = job.trial;
-      const std::string& name = plan_.scenarios()[job.scenario]->name;
-      m.speed = speeds.count(name) ? speeds.at(name) : 0.0;
+      m.speed = plan_.matched_value(job, matched).value_or(0.0);
     } else {
       m.planner = kPhaseEnd;
       parked[static_cast<std::size_t>(to)] = 1;
@@ -170,10 +169,8 @@ void run_mpi_worker(const BenchPlan& plan) {
       continue;
     }
     const Job job{static_cast<std::size_t>(m.scenario), plan.planners()[static_cast<std::size_t>(m.planner)], m.trial};
-    SpeedTable speeds;
-    if (m.speed > 0) speeds[plan.scenarios()[job.scenario]->name] = m.speed;
     try {
-      send_to_master(kResult, plan.run_job(job, speeds).first);
+      send_to_master(kResult, plan.run_job(job, m.speed > 0 ? std::optional(m.speed) : std::nullopt).first);
     } catch (const std::exception& e) {
       send_to_master(kError, plan.scenarios()[job.scenario]->name + "/" + job.planner + " trial " +
                                  std::to_string(job.trial) + ": " + e.what());

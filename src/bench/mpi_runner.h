@@ -39,9 +39,9 @@ class MpiMaster {
  public:
   explicit MpiMaster(const BenchPlan& plan);
   using Sink = std::function<void(const Job&, const std::string& line, const sim::TrialResult&)>;
-  /// Runs one phase's jobs on the other ranks (speeds: the matched Const-Speed table); each
+  /// Runs one phase's jobs on the other ranks (matched: the matched parameters' values); each
   /// finished job goes to `sink` on this rank. Throws InputError when a job failed.
-  void run(const std::vector<Job>& jobs, const SpeedTable& speeds, const Sink& sink);
+  void run(const std::vector<Job>& jobs, const MatchedValues& matched, const Sink& sink);
   /// Tells every worker to leave.
   void stop();
 

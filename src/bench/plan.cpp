@@ -6,7 +6,6 @@
 #include <set>
 #include <sstream>
 
-#include "planners/planner_fields.h"
 #include "planners/registry.h"
 #include "sim/input_error.h"
 #include "sim/rng.h"
@@ -53,6 +52,26 @@ std::vector<std::string> resolve_planners(const std::vector<std::string>& reques
 
 }  // namespace
 
+std::string matched_flag_key(const planners::MatchedParameter& m) {
+  std::string to = m.to;
+  std::replace(to.begin(), to.end(), '-', '_');
+  return m.key + "_matched_to_" + to;
+}
+
+std::string matched_values_key(const planners::MatchedParameter& m) { return m.key + "_" + m.param + "s"; }
+
+double matched_value_in_range(const std::string& planner, const planners::MatchedParameter& m,
+                              const sim::Scenario& scenario, std::optional<double> mean) {
+  for (const auto& f : planners::planner_spec(planner).params) {
+    if (f.name != m.param) continue;
+    const sim::Resolve resolve = planners::resolver(scenario);
+    const auto value = [&](const sim::Bound& b) { return b.field.empty() ? b.value : resolve(b.field); };
+    if (!mean) return f.default_from.empty() ? std::stod(f.default_text) : resolve(f.default_from);
+    return std::clamp(*mean, value(f.range.lo), value(f.range.hi));
+  }
+  throw std::logic_error("matched parameter '" + m.param + "' is not a parameter of " + planner);
+}
+
 BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
   if (c.trials < 1 || c.trials > kMaxTrials) {
     throw InputError("--trials " + std::to_string(c.trials) + ": expected an integer in [1, " +
@@ -88,8 +107,12 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
       throw InputError("--param " + key + "=" + value + ": planner '" + planner + "' is not in this run (--planners)");
     }
   }
-  const bool has_porca = std::find(planners_.begin(), planners_.end(), "pomdp-porca") != planners_.end();
-  match_speed_ = has_porca && !params_.has("const-speed.speed");
+  for (const auto& p : planners_) {
+    const auto& m = planners::planner_spec(p).matched;
+    if (m && std::find(planners_.begin(), planners_.end(), m->to) != planners_.end() && !params_.has(p + "." + m->param)) {
+      matched_.push_back(p);
+    }
+  }
 
   config_["scenarios"] = nlohmann::json::array();
   for (std::size_t i = 0; i < scenarios_.size(); ++i) {
@@ -99,7 +122,10 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
   config_["trials"] = c.trials;
   config_["seed"] = c.seed;
   config_["params"] = params_.values();
-  config_["const_speed_matched_to_pomdp_porca"] = match_speed_;
+  for (const planners::PlannerSpec* p : planners::planner_specs()) {
+    // Recorded for every planner with a matched parameter, in this run or not (the request's hash).
+    if (p->matched) config_[matched_flag_key(*p->matched)] = is_matched(p->name);
+  }
   if (!settings.empty()) {
     config_["set"] = nlohmann::json::array();
     for (const auto& st : settings) config_["set"].push_back(st.text());
@@ -109,17 +135,50 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
 
   // The path planner and initial paths, once per scenario (may throw: no path).
   for (const auto& s : scenarios_) contexts_.push_back(std::make_unique<planners::ScenarioContext>(s));
-  // Every planner must be constructible with these parameters (ranges), before any trial.
+  // Every planner's parameters read (and checked) once per scenario, before any trial.
   for (std::size_t s = 0; s < scenarios_.size(); ++s) {
-    for (const auto& p : planners_) (void)planners::make_planner(p, *contexts_[s], params_);
+    configured_.emplace_back();
+    for (const auto& p : planners_) configured_.back().push_back(planners::configure_planner(p, *contexts_[s], params_));
   }
+}
+
+bool BenchPlan::is_matched(const std::string& planner) const {
+  return std::find(matched_.begin(), matched_.end(), planner) != matched_.end();
+}
+
+MatchedValues BenchPlan::matched_values(const Find& find) const {
+  MatchedValues out;
+  for (const auto& p : matched_) {
+    const planners::MatchedParameter& m = *planners::planner_spec(p).matched;
+    for (std::size_t s = 0; s < scenarios_.size(); ++s) {
+      double sum = 0.0;
+      long long n = 0;
+      for (long long i = 0; i < trials_; ++i) {
+        const sim::TrialResult* r = find(scenarios_[s]->name, m.to, i);
+        if (r && r->reached_goal) {
+          sum += m.of(*r);
+          ++n;
+        }
+      }
+      out[p][scenarios_[s]->name] = matched_value_in_range(p, m, *scenarios_[s], n > 0 ? std::optional(sum / static_cast<double>(n)) : std::nullopt);
+    }
+  }
+  return out;
+}
+
+std::optional<double> BenchPlan::matched_value(const Job& job, const MatchedValues& values) const {
+  const auto p = values.find(job.planner);
+  if (p == values.end()) return std::nullopt;
+  const auto v = p->second.find(scenarios_[job.scenario]->name);
+  if (v == p->second.end()) return std::nullopt;
+  return v->second;
 }
 
 std::vector<Job> BenchPlan::jobs(int phase) const {
   std::vector<Job> out;
   for (std::size_t s = 0; s < scenarios_.size(); ++s) {
     for (const auto& p : planners_) {
-      const bool matched = p == "const-speed" && match_speed_;
+      const bool matched = is_matched(p);
       if ((phase == 1) != matched) continue;
       for (long long i = 0; i < trials_; ++i) out.push_back({s, p, i});
     }
@@ -131,20 +190,31 @@ long long BenchPlan::total_jobs() const {
   return static_cast<long long>(scenarios_.size() * planners_.size()) * trials_;
 }
 
-std::pair<std::string, sim::TrialResult> BenchPlan::run_job(const Job& job, const SpeedTable& speeds) const {
-  const sim::Scenario& sc = *scenarios_[job.scenario];
-  planners::PlannerParams p = params_;
-  if (job.planner == "const-speed" && speeds.count(sc.name)) {
-    p.set("const-speed.speed", format_double(speeds.at(sc.name)));
+const planners::ConfiguredPlanner& BenchPlan::configured(const Job& job, std::optional<double> matched) const {
+  const std::size_t index = static_cast<std::size_t>(
+      std::find(planners_.begin(), planners_.end(), job.planner) - planners_.begin());
+  if (!matched) return configured_[job.scenario][index];
+  // Configured once per (scenario, value), through the parameter's text as a user would give it.
+  const std::lock_guard<std::mutex> lock(matched_mutex_);
+  const auto key = std::make_tuple(job.scenario, job.planner, *matched);
+  auto it = matched_configured_.find(key);
+  if (it == matched_configured_.end()) {
+    planners::PlannerParams p = params_;
+    p.set(job.planner + "." + planners::planner_spec(job.planner).matched->param, format_double(*matched));
+    it = matched_configured_.emplace(key, planners::configure_planner(job.planner, *contexts_[job.scenario], p)).first;
   }
+  return it->second;
+}
+
+std::pair<std::string, sim::TrialResult> BenchPlan::run_job(const Job& job, std::optional<double> matched) const {
+  const sim::Scenario& sc = *scenarios_[job.scenario];
+  const planners::ConfiguredPlanner& planner = configured(job, matched);
   const std::uint64_t seed = trial_seed(seed_, sc.name, static_cast<std::uint64_t>(job.trial));
-  const sim::TrialResult r = planners::run_named_trial(*contexts_[job.scenario], job.planner, p, seed);
+  const auto instance = planner.make();
+  const sim::TrialResult r = planners::run_trial_with(*contexts_[job.scenario], *instance, seed);
   nlohmann::json j = r.to_json();
   j["trial"] = job.trial;
-  if (job.planner == "const-speed") {
-    j["const_speed"] =
-        planners::read_params(planners::const_speed_fields(), job.planner, p, planners::resolver(sc)).speed;
-  }
+  if (const auto& m = planners::planner_spec(job.planner).matched) j[m->key] = planner.number(m->param);
   return {j.dump(), r};
 }
 

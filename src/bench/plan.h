@@ -5,8 +5,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -14,6 +18,7 @@
 
 #include "bench/bench.h"
 #include "planners/planner_params.h"
+#include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/scenario.h"
 #include "sim/trial.h"
@@ -26,8 +31,9 @@ struct Job {
   long long trial = 0;
 };
 
-/// The matched Const-Speed speed per scenario name (docs/METRICS.md).
-using SpeedTable = std::map<std::string, double>;
+/// The matched parameters' values (planner_spec.h, MatchedParameter): planner -> scenario name ->
+/// value (the paper's Const-Speed speed, docs/METRICS.md).
+using MatchedValues = std::map<std::string, std::map<std::string, double>>;
 
 class BenchPlan {
  public:
@@ -42,49 +48,56 @@ class BenchPlan {
   const std::vector<sim::ScenarioPtr>& scenarios() const { return scenarios_; }
   const std::vector<std::string>& planners() const { return planners_; }
   long long trials() const { return trials_; }
-  /// Const-Speed drives at POMDP-PORCA's mean speed (both in the run, no speed given).
-  bool matches_speed() const { return match_speed_; }
+  /// The planners whose matched parameter this run fills (it and its source planner in the
+  /// run, the parameter not given), in plan order.
+  const std::vector<std::string>& matched_planners() const { return matched_; }
+  bool is_matched(const std::string& planner) const;
 
-  /// Phase 0: every job but matched Const-Speed; phase 1: matched Const-Speed (after phase 0,
-  /// whose POMDP-PORCA trials set its speed). In plan order: scenario, planner, trial.
+  /// Phase 0: every job but matched planners'; phase 1: theirs (after phase 0, whose trials of
+  /// the source planner set the value). In plan order: scenario, planner, trial.
   std::vector<Job> jobs(int phase) const;
   long long total_jobs() const;
 
-  /// Runs one job: the trials.jsonl line (no newline) and the result.
-  std::pair<std::string, sim::TrialResult> run_job(const Job& job, const SpeedTable& speeds) const;
+  /// Runs one job: the trials.jsonl line (no newline) and the result. `matched`: the value of
+  /// the job's matched parameter, when its planner has one in this run (from matched_values()).
+  std::pair<std::string, sim::TrialResult> run_job(const Job& job, std::optional<double> matched = {}) const;
 
-  /// Matched speeds from POMDP-PORCA's successful trials; `find` gives a finished trial or null.
-  template <class Find>
-  SpeedTable matched_speeds(const Find& find) const {
-    SpeedTable out;
-    if (!match_speed_) return out;
-    for (const auto& s : scenarios_) {
-      double sum = 0.0;
-      long long n = 0;
-      for (long long i = 0; i < trials_; ++i) {
-        const sim::TrialResult* r = find(s->name, std::string("pomdp-porca"), i);
-        if (r && r->reached_goal) {
-          sum += r->mean_speed;
-          ++n;
-        }
-      }
-      out[s->name] = n > 0 ? std::min(s->vehicle.max_speed, sum / static_cast<double>(n)) : s->vehicle.default_speed;
-    }
-    return out;
-  }
+  /// The matched values from the source planners' successful trials (the mean of what the spec
+  /// names, clamped into the parameter's range; its default with no success); `find` gives a
+  /// finished trial or null.
+  using Find = std::function<const sim::TrialResult*(const std::string& scenario, const std::string& planner,
+                                                     long long trial)>;
+  MatchedValues matched_values(const Find& find) const;
+  /// The value for `job` in `values`, if its planner is matched.
+  std::optional<double> matched_value(const Job& job, const MatchedValues& values) const;
 
  private:
+  const planners::ConfiguredPlanner& configured(const Job& job, std::optional<double> matched) const;
+
   nlohmann::json config_;
   std::string hash_;
   std::vector<std::string> files_;
   std::vector<sim::ScenarioPtr> scenarios_;
   std::vector<std::unique_ptr<planners::ScenarioContext>> contexts_;
   std::vector<std::string> planners_;
+  /// [scenario][planner index]: each planner's parameters read once for each scenario.
+  std::vector<std::vector<planners::ConfiguredPlanner>> configured_;
+  std::vector<std::string> matched_;
   planners::PlannerParams params_;
   long long trials_ = 0;
   std::uint64_t seed_ = 1;
-  bool match_speed_ = false;
+  /// A matched planner configured with the value of a phase-1 job, by (scenario, planner, value).
+  mutable std::mutex matched_mutex_;
+  mutable std::map<std::tuple<std::size_t, std::string, double>, planners::ConfiguredPlanner> matched_configured_;
 };
+
+/// The request's flag that a planner's parameter is matched ("const_speed_matched_to_pomdp_porca").
+std::string matched_flag_key(const planners::MatchedParameter& m);
+/// The manifest's table of matched values ("const_speed_speeds").
+std::string matched_values_key(const planners::MatchedParameter& m);
+/// `mean` clamped into the parameter's range for `scenario`; the parameter's default without one.
+double matched_value_in_range(const std::string& planner, const planners::MatchedParameter& m,
+                              const sim::Scenario& scenario, std::optional<double> mean);
 
 /// `--shard K/N`: the jobs whose index in phase 0 is K - 1 modulo N (1 <= K <= N <= 100000).
 struct Shard {

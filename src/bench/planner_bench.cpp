@@ -7,7 +7,6 @@
 #include <limits>
 #include <memory>
 
-#include "planners/const_speed.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/input_error.h"
@@ -19,7 +18,7 @@ namespace porca::bench {
 
 namespace {
 
-/// Const-Speed that keeps what it was shown.
+/// The recording planner, keeping what it was shown.
 class Recorder final : public sim::Planner {
  public:
   explicit Recorder(std::unique_ptr<sim::Planner> driver) : drive_(std::move(driver)) {}
@@ -127,34 +126,29 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   for (const auto& item : c.params) params.add(item);
   planners::validate_params(params);
   const planners::ScenarioContext context(compiled);
-  (void)planners::make_planner(c.planner, context, params);  // bad names fail before recording
-  if (c.driver != "const-speed") (void)planners::make_planner(c.driver, context, params);
+  // Bad names and values fail before recording; each planner's parameters are read once.
+  const planners::ConfiguredPlanner tested = planners::configure_planner(c.planner, context, params);
+  const planners::ConfiguredPlanner driver = planners::configure_planner(c.driver, context, params);
 
   std::vector<double> ms;
-  double trials = 0.0, nodes = 0.0, expansion_steps = 0.0, rollout_steps = 0.0;
+  sim::PlannerStatSums stat_sums;
   for (const std::uint64_t seed : c.seeds) {
     // The situations: a trial driven by the recording planner (Const-Speed by default, so that
     // they do not change when the planner under test does).
-    Recorder recorder(c.driver == "const-speed"
-                          ? std::make_unique<planners::ConstSpeed>(scenario.vehicle.default_speed)
-                          : planners::make_planner(c.driver, context, params));
+    Recorder recorder(driver.make());
     sim::run_trial(compiled, recorder, context.initial_path(), seed);
     auto& obs = recorder.observations_;
     if (c.decisions > 0 && obs.size() > static_cast<std::size_t>(c.decisions)) {
       obs.resize(static_cast<std::size_t>(c.decisions));
     }
     for (int r = 0; r < c.repeats; ++r) {
-      auto planner = planners::make_planner(c.planner, context, params);
+      auto planner = tested.make();
       Rng rng(derive_seed(seed, "planner"));
       for (const auto& o : obs) {
         const auto t0 = std::chrono::steady_clock::now();
         planner->decide(o, rng);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        const auto st = planner->last_stats();
-        trials += static_cast<double>(st.trials);
-        nodes += static_cast<double>(st.nodes);
-        expansion_steps += static_cast<double>(st.expansion_steps);
-        rollout_steps += static_cast<double>(st.rollout_steps);
+        stat_sums.add(planner->last_stats());
       }
     }
   }
@@ -172,10 +166,8 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   out["ms"] = {{"median", median}, {"p95", nearest_rank(ms, 0.95)}, {"p99", nearest_rank(ms, 0.99)},
                {"max", nearest_rank(ms, 1.0)}, {"mean", ms.empty() ? 0.0 : sum / static_cast<double>(ms.size())}};
   const double count = ms.empty() ? 1.0 : static_cast<double>(ms.size());
-  out["trials_per_decision"] = trials / count;
-  out["nodes_per_decision"] = nodes / count;
-  out["expansion_steps_per_decision"] = expansion_steps / count;
-  out["rollout_steps_per_decision"] = rollout_steps / count;
+  // The planner's own statistics, each as NAME_per_decision (trials, nodes, ... for DESPOT).
+  for (const auto& [name, mean] : stat_sums.means(count)) out[name + "_per_decision"] = mean;
   out["reference_ms"] = reference;
   out["ratio_to_reference"] = reference > 0 ? median / reference : 0.0;
   return out;

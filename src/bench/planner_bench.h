@@ -11,17 +11,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planners/registry.h"
+
 namespace porca::bench {
 
 struct PlannerBenchConfig {
   std::string scenario;
-  std::string planner = "pomdp-porca";
+  std::string planner = planners::kPaperPlanner;
   std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};  ///< Trial seeds, each recorded once.
   long long decisions = 0;                             ///< Per seed, 0 = every one recorded.
   std::vector<std::string> params;                     ///< PLANNER.NAME=VALUE.
   int repeats = 1;  ///< Each sequence is fed this many times (fresh planners); all are timed.
   /// The planner that drives the recorded trials (its own parameters from `params`).
-  std::string driver = "const-speed";
+  std::string driver = planners::kRecordingPlanner;
 };
 
 /// {"scenario", "planner", "seeds", "decisions", "ms": {median, p95, p99, max, mean},

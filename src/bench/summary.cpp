@@ -53,7 +53,7 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
       p50.push_back(r->planning_ms_p50);
       p95.push_back(r->planning_ms_p95);
       pmax.push_back(r->planning_ms_max);
-      trials_per.push_back(r->mean_despot_trials);
+      trials_per.push_back(r->planner_stat("trials"));
       realtime.push_back(r->realtime_factor);
       if (std::isfinite(r->min_clearance_m)) clearance.push_back(r->min_clearance_m);
       if (!r->reached_goal) continue;

@@ -116,7 +116,7 @@ nlohmann::json run_sweep(const SweepConfig& c) {
     for (const auto& item : combo.params) params.add(item);
     planners::validate_params(params);
     const planners::ScenarioContext context(s);
-    for (const auto& p : c.planners) (void)planners::make_planner(p, context, params);
+    for (const auto& p : c.planners) (void)planners::configure_planner(p, context, params);
   }
 
   std::error_code ec;

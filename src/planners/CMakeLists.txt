@@ -3,8 +3,9 @@ add_library(porca_planners STATIC
   path/distance_grid.cpp
   path/dubins.cpp
   path/hybrid_astar.cpp
+  const_speed.cpp
   dynamic_hybrid_astar.cpp
-  planner_fields.cpp
+  planner_spec.cpp
   planner_params.cpp
   pomdp/belief.cpp
   pomdp/driving_pomdp.cpp

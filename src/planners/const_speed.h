@@ -3,9 +3,17 @@
 // (the benchmark does so); otherwise `const-speed.speed` or the scenario's vehicle.default_speed.
 #pragma once
 
+#include "planners/planner_spec.h"
 #include "sim/planner_interface.h"
 
 namespace porca::planners {
+
+struct ConstSpeedParams {
+  double speed = 0.0;  ///< m/s: the table's default is the scenario's vehicle.default_speed.
+};
+
+const sim::FieldTable<ConstSpeedParams>& const_speed_fields();
+const PlannerSpec& const_speed_spec();
 
 class ConstSpeed final : public sim::Planner {
  public:

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "models/vehicle_footprint.h"
+#include "sim/input_error.h"
 #include "sim/vehicle.h"
 
 namespace porca::planners {
@@ -134,7 +135,9 @@ DynamicHybridAStar::DynamicHybridAStar(sim::ScenarioPtr scenario,
 sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
   const auto& veh = scenario_->vehicle;
   const double period = scenario_->simulation.planner_period;
-  stats_ = {};
+  long long expansions = 0;
+  int depth = 0;
+  stats_.timeout = false;
   const Search search(veh, period, *obs.path, moving_discs(obs, params_.range, params_.safety_margin), params_,
                       grid_);
   const int ns = params_.steering_samples;
@@ -148,13 +151,13 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
   open.emplace(search.heuristic(nodes[0]), 0);
   std::unordered_set<long long> closed;
   int best = -1;
-  while (!open.empty() && stats_.nodes < params_.max_expansions) {
+  while (!open.empty() && expansions < params_.max_expansions) {
     const auto [f, idx] = open.top();
     open.pop();
     const Node n = nodes[static_cast<std::size_t>(idx)];
     if (!closed.insert(search.key(n)).second && idx != 0) continue;
-    ++stats_.nodes;
-    stats_.depth = std::max(stats_.depth, n.step);
+    ++expansions;
+    depth = std::max(depth, n.step);
     const bool at_goal = (veh.goal - n.pose.position).norm() <= veh.goal_tolerance;
     if (n.step >= horizon_steps || at_goal) {
       if (idx != 0) best = idx;
@@ -169,6 +172,7 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
       }
     }
   }
+  stats_.values = {{"nodes", static_cast<double>(expansions)}, {"depth", static_cast<double>(depth)}};
   sim::Command cmd;
   if (best < 0) {
     stats_.timeout = !open.empty();
@@ -179,6 +183,41 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
   cmd.action = kActions[first / ns];
   cmd.steering = steers[static_cast<std::size_t>(first % ns)];
   return cmd;
+}
+
+const sim::FieldTable<DynamicHybridAStarParams>& dynamic_hybrid_astar_fields() {
+  using F = sim::Fields<DynamicHybridAStarParams>;
+  using sim::above;
+  using sim::in;
+  static const sim::FieldTable<DynamicHybridAStarParams> table(DynamicHybridAStarParams{}, {
+      F::number("horizon", "s", above(0.0, 20.0), &DynamicHybridAStarParams::horizon, "how far ahead each plan looks"),
+      F::integer("steering_samples", in(1.0, 9.0), &DynamicHybridAStarParams::steering_samples,
+                 "steering angles per expansion, odd (straight ahead is one)"),
+      F::number("safety_margin", "m", in(0.0, 2.0), &DynamicHybridAStarParams::safety_margin,
+                "clearance kept from predicted pedestrians"),
+      F::integer("max_expansions", in(1.0, 1e7), &DynamicHybridAStarParams::max_expansions, "search budget per decision"),
+      F::number("speed_change_penalty", "s", in(0.0, 10.0), &DynamicHybridAStarParams::speed_change_penalty,
+                "cost per ACCELERATE or DECELERATE"),
+      F::number("lateral_penalty", "s/(s m)", in(0.0, 10.0), &DynamicHybridAStarParams::lateral_penalty,
+                "cost per second per metre off the path"),
+  });
+  return table;
+}
+
+const PlannerSpec& dynamic_hybrid_astar_spec() {
+  static const PlannerSpec spec = make_planner_spec<DynamicHybridAStarParams>(
+      "dynamic-hybrid-astar", "hybrid A* over (x, y, heading, speed, time) against constant-velocity pedestrians; steers",
+      dynamic_hybrid_astar_fields(),
+      [](const DynamicHybridAStarParams& p, const ScenarioContext& context) {
+        return std::make_unique<DynamicHybridAStar>(context.shared_scenario(), p);
+      },
+      [](const DynamicHybridAStarParams& p, const std::string& name) {
+        if (p.steering_samples % 2 == 0) {
+          throw InputError("--param " + name + ".steering_samples=" + std::to_string(p.steering_samples) +
+                           ": expected an odd number");
+        }
+      });
+  return spec;
 }
 
 }  // namespace porca::planners

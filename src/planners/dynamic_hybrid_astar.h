@@ -14,11 +14,12 @@
 #pragma once
 
 #include "planners/path/distance_grid.h"
+#include "planners/planner_spec.h"
 #include "sim/planner_interface.h"
 
 namespace porca::planners {
 
-/// Defaults; the ranges `--param` enforces are the entries in planner_fields.cpp.
+/// Defaults; the ranges `--param` enforces are the entries of dynamic_hybrid_astar_fields().
 struct DynamicHybridAStarParams {
   double horizon = 2.0;              ///< s: how far ahead each plan looks.
   int steering_samples = 5;          ///< Odd.
@@ -34,12 +35,15 @@ struct DynamicHybridAStarParams {
   double range = 15.0;               ///< m: pedestrians farther than this are ignored.
 };
 
+const sim::FieldTable<DynamicHybridAStarParams>& dynamic_hybrid_astar_fields();
+const PlannerSpec& dynamic_hybrid_astar_spec();
+
 class DynamicHybridAStar final : public sim::Planner {
  public:
   DynamicHybridAStar(sim::ScenarioPtr scenario, const DynamicHybridAStarParams& params);
   std::string_view name() const override { return "dynamic-hybrid-astar"; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
-  sim::DecisionStats last_stats() const override { return stats_; }
+  const sim::DecisionStats& last_stats() const override { return stats_; }
 
  private:
   sim::ScenarioPtr scenario_;

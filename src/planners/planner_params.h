@@ -1,6 +1,6 @@
 // Planner parameters as the CLI gives them: `--param PLANNER.NAME=VALUE` (e.g.
 // `--param reactive.d_near=2.5`). Each planner reads its own through its table
-// (planner_fields.h: default, range, meaning); a name no planner reads is an error (a typo must not
+// (planner_spec.h: default, range, meaning); a name no planner reads is an error (a typo must not
 // silently run the defaults).
 #pragma once
 

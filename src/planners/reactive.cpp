@@ -36,4 +36,29 @@ double nearest_ahead_distance(const sim::Observation& obs, const sim::VehicleSpe
   return best;
 }
 
+const sim::FieldTable<ReactiveParams>& reactive_fields() {
+  using F = sim::Fields<ReactiveParams>;
+  using sim::above;
+  using sim::in;
+  static const sim::FieldTable<ReactiveParams> table(ReactiveParams{}, {
+      F::number("d_near", "m", above(0.0, 50.0), &ReactiveParams::d_near,
+                "brake when the nearest pedestrian ahead in the corridor is closer (the paper gives none)"),
+      F::number("d_far", "m", in("d_near", 50.0), &ReactiveParams::d_far, "speed up when they are farther"),
+      F::number("corridor_margin", "m", in(0.0, 10.0), &ReactiveParams::corridor_margin,
+                "the corridor is the footprint's sweep along the path, widened by this on each side"),
+      F::number("lookahead", "m", above(0.0, 100.0), &ReactiveParams::lookahead,
+                "pedestrians further ahead along the path are ignored"),
+  });
+  return table;
+}
+
+const PlannerSpec& reactive_spec() {
+  static const PlannerSpec spec = make_planner_spec<ReactiveParams>(
+      "reactive", "brakes when the nearest pedestrian ahead in the path corridor is closer than d_near",
+      reactive_fields(), [](const ReactiveParams& p, const ScenarioContext& context) {
+        return std::make_unique<Reactive>(context.scenario().vehicle, p);
+      });
+  return spec;
+}
+
 }  // namespace porca::planners

@@ -6,11 +6,12 @@
 
 #include <limits>
 
+#include "planners/planner_spec.h"
 #include "sim/planner_interface.h"
 
 namespace porca::planners {
 
-/// Defaults; the ranges `--param` enforces are the entries in planner_fields.cpp.
+/// Defaults; the ranges `--param` enforces are the entries of reactive_fields().
 struct ReactiveParams {
   double d_near = 2.0;    ///< m: closer than this, brake. The paper gives none.
   double d_far = 4.0;     ///< m: farther than this, speed up.
@@ -22,6 +23,9 @@ struct ReactiveParams {
 /// D of the paper for an observation; infinity when nobody is ahead in the corridor.
 double nearest_ahead_distance(const sim::Observation& obs, const sim::VehicleSpec& vehicle,
                               const ReactiveParams& params);
+
+const sim::FieldTable<ReactiveParams>& reactive_fields();
+const PlannerSpec& reactive_spec();
 
 class Reactive final : public sim::Planner {
  public:

@@ -27,6 +27,11 @@ sim::TrialResult run_named_trial(const ScenarioContext& context, const std::stri
                                  const PlannerParams& params, std::uint64_t seed,
                                  std::string* trace) {
   auto p = make_planner(planner, context, params);
+  return run_trial_with(context, *p, seed, trace);
+}
+
+sim::TrialResult run_trial_with(const ScenarioContext& context, sim::Planner& planner, std::uint64_t seed,
+                                std::string* trace) {
   sim::TrialOptions options;
   options.trace = trace;
   if (const HybridAStar* astar = context.path_planner()) {
@@ -42,7 +47,7 @@ sim::TrialResult run_named_trial(const ScenarioContext& context, const std::stri
       return plan.found ? plan.path : nullptr;
     };
   }
-  return sim::run_trial(context.shared_scenario(), *p, context.initial_path(), seed, options);
+  return sim::run_trial(context.shared_scenario(), planner, context.initial_path(), seed, options);
 }
 
 sim::TrialResult run_named_trial(sim::ScenarioPtr scenario, const std::string& planner,

@@ -39,6 +39,10 @@ class ScenarioContext {
   double initial_plan_ms_ = 0.0;
 };
 
+/// One trial of `planner` (built for `context`), re-planning the path when it must.
+sim::TrialResult run_trial_with(const ScenarioContext& context, sim::Planner& planner, std::uint64_t seed,
+                                std::string* trace = nullptr);
+
 sim::TrialResult run_named_trial(const ScenarioContext& context, const std::string& planner,
                                  const PlannerParams& params, std::uint64_t seed,
                                  std::string* trace = nullptr);

@@ -1,6 +1,7 @@
 #include "sim/field_table.h"
 
 #include <cmath>
+#include <limits>
 
 #include "sim/text_format.h"
 
@@ -32,7 +33,15 @@ std::string choices_text(const std::vector<std::string>& choices) {
   return out;
 }
 
-double read_number(const JsonValue& v, double lo, double hi, bool lo_open) {
+double read_number(const JsonValue& v, double lo, double hi, bool lo_open, bool infinity) {
+  if (infinity) {
+    const std::string allowed = "a number in " + interval_text(lo, hi, lo_open, false) + " or inf";
+    if (!v.raw().is_number()) v.fail(allowed);
+    const double x = v.raw().get<double>();
+    if (x == std::numeric_limits<double>::infinity()) return x;
+    if (!std::isfinite(x) || x < lo || x > hi || (lo_open && x <= lo)) v.fail(allowed);
+    return x;
+  }
   if (!lo_open) return v.number(lo, hi);
   if (lo == 0.0) return v.positive_number(hi);
   const std::string allowed = "a number in (" + format_double(lo) + ", " + format_double(hi) + "]";

@@ -1,7 +1,7 @@
 // Parameters defined once. Every field of a scenario file and every planner parameter is one
 // declarative entry: its name, unit, range, default, the member it sets and one line of meaning.
 // Reading and validating scenario files (FieldTable::read), reading `--param` values
-// (planners/planner_fields.h), `porca list`, the JSON schema of scenario files (`porca schema`) and
+// (planners/planner_spec.h), `porca list`, the JSON schema of scenario files (`porca schema`) and
 // the field tables in docs/ (`porca docs`) are all produced from these entries, so a range or a
 // default is written in one place and the docs cannot drift (a test compares them).
 //
@@ -68,7 +68,7 @@ struct FieldSpec {
   std::string unit;                  ///< "m", "s", "m/s", ...; empty when dimensionless.
   Range range;                       ///< kNumber, kInteger.
   std::vector<std::string> choices;  ///< kChoice.
-  bool infinity = false;             ///< kNumber: "inf" is allowed too (`--param` only).
+  bool infinity = false;             ///< kNumber: "inf" is allowed too (flags only: JSON has no inf).
   bool required = false;
   std::string default_from;          ///< The default is this field's value (`vehicle.default_speed`).
   std::string default_text;          ///< The default as docs show it (filled by the table).
@@ -82,8 +82,9 @@ struct FieldSpec {
   nlohmann::json json_schema() const;
 };
 
-/// A number in [lo, hi] (or (lo, hi]) from JSON, with JsonValue's messages.
-double read_number(const JsonValue& v, double lo, double hi, bool lo_open);
+/// A number in [lo, hi] (or (lo, hi]) from JSON, with JsonValue's messages; with `infinity`,
+/// +inf too (a flag's "inf": JSON files cannot write it).
+double read_number(const JsonValue& v, double lo, double hi, bool lo_open, bool infinity = false);
 /// The default as docs show it: "1.54", "inf", "30", "true", "porca", "= vehicle.default_speed".
 std::string default_text(const FieldSpec& spec, double number, const std::string& text);
 
@@ -164,10 +165,12 @@ class FieldTable {
 
   /// Reads the object's fields into `out` (which holds the defaults, or what was read before),
   /// in table order, and rejects unknown keys. Throws InputError naming file, path, value and range.
-  void read(JsonValue& object, T& out) const {
+  /// `outer` resolves the fields outside the table that bounds and defaults name (a planner's
+  /// `vehicle.max_speed`). The one reader of scenario parts and of `--param` values alike.
+  void read(JsonValue& object, T& out, const Resolve& outer = {}) const {
     for (const auto& f : fields_) {
       if (f.applies && !f.applies(out)) continue;
-      read_field(object, f, out);
+      read_field(object, f, out, outer);
       if (f.check) f.check(object, out);
     }
     object.finish();
@@ -183,7 +186,7 @@ class FieldTable {
   }
 
  private:
-  void read_field(JsonValue& object, const Field<T>& f, T& out) const {
+  void read_field(JsonValue& object, const Field<T>& f, T& out, const Resolve& outer) const {
     const FieldSpec& s = f.spec;
     if (s.kind == FieldKind::kValue) {
       f.read(object, out);
@@ -194,15 +197,15 @@ class FieldTable {
       case FieldKind::kNumber:
       case FieldKind::kInteger: {
         if (!v) {
-          f.set(out, default_value(f, out, {}));
+          f.set(out, default_value(f, out, outer));
           return;
         }
-        const double lo = bound(s.range.lo, out, {});
-        const double hi = bound(s.range.hi, out, {});
+        const double lo = bound(s.range.lo, out, outer);
+        const double hi = bound(s.range.hi, out, outer);
         if (s.kind == FieldKind::kInteger) {
           f.set(out, static_cast<double>(v->integer(static_cast<long long>(lo), static_cast<long long>(hi))));
         } else {
-          f.set(out, read_number(*v, lo, hi, s.range.lo_open));
+          f.set(out, read_number(*v, lo, hi, s.range.lo_open, s.infinity));
         }
         return;
       }

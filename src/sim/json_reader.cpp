@@ -51,6 +51,19 @@ nlohmann::json read_json_file(const std::string& path) {
 JsonValue::JsonValue(const nlohmann::json& value, std::string file, std::string path)
     : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
 
+JsonValue::JsonValue(const nlohmann::json& value, std::string file, std::string path,
+                     std::shared_ptr<const FlagNaming> flags)
+    : flags_(std::move(flags)), value_(&value), file_(std::move(file)), path_(std::move(path)) {}
+
+JsonValue JsonValue::flags(const nlohmann::json& object, std::string prefix, std::map<std::string, std::string> texts) {
+  auto naming = std::make_shared<const FlagNaming>(FlagNaming{std::move(prefix), std::move(texts)});
+  return JsonValue(object, naming->prefix, "", naming);
+}
+
+JsonValue JsonValue::child(const nlohmann::json& value, std::string path) const {
+  return JsonValue(value, file_, std::move(path), flags_);
+}
+
 std::string JsonValue::describe() const {
   // Containers by their shape (dumping one would walk all of it), scalars as written.
   if (value_->is_object()) return "{...} (an object with " + std::to_string(value_->size()) + " keys)";
@@ -61,6 +74,12 @@ std::string JsonValue::describe() const {
 }
 
 void JsonValue::fail(const std::string& what_is_allowed) const {
+  if (flags_ && !path_.empty()) {
+    const std::string key = path_.substr(1);
+    const auto it = flags_->texts.find(key);
+    throw InputError(flags_->prefix + key + "=" + (it == flags_->texts.end() ? describe() : it->second) +
+                     ": expected " + what_is_allowed);
+  }
   throw InputError(file_ + ": " + (path_.empty() ? "/" : path_) + ": value " + describe() +
                    " is not allowed; expected " + what_is_allowed);
 }
@@ -89,7 +108,7 @@ JsonValue JsonValue::at(const std::string& key) {
     throw InputError(file_ + ": " + (path_.empty() ? "/" : path_) + ": missing required key '" +
                      key + "'");
   }
-  return JsonValue(*it, file_, path_ + "/" + escape_pointer(key));
+  return child(*it, path_ + "/" + escape_pointer(key));
 }
 
 std::optional<JsonValue> JsonValue::find(const std::string& key) {
@@ -97,7 +116,7 @@ std::optional<JsonValue> JsonValue::find(const std::string& key) {
   read_.insert(key);
   const auto it = value_->find(key);
   if (it == value_->end()) return std::nullopt;
-  return JsonValue(*it, file_, path_ + "/" + escape_pointer(key));
+  return child(*it, path_ + "/" + escape_pointer(key));
 }
 
 void JsonValue::finish() const {
@@ -106,6 +125,11 @@ void JsonValue::finish() const {
     if (!read_.count(key)) {
       std::string known;
       for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+      if (flags_) {
+        const auto t = flags_->texts.find(key);
+        throw InputError(flags_->prefix + key + "=" + (t == flags_->texts.end() ? v.dump() : t->second) +
+                         ": unknown parameter (its parameters: " + known + ")");
+      }
       throw InputError(file_ + ": " + path_ + "/" + escape_pointer(key) + ": unknown key '" + key +
                        "' (known here: " + known + ")");
     }
@@ -119,7 +143,7 @@ std::size_t JsonValue::size() const {
 
 JsonValue JsonValue::operator[](std::size_t i) const {
   if (!value_->is_array()) fail("an array");
-  return JsonValue((*value_)[i], file_, path_ + "/" + std::to_string(i));
+  return child((*value_)[i], path_ + "/" + std::to_string(i));
 }
 
 double JsonValue::number(double lo, double hi) const {
@@ -171,8 +195,8 @@ std::string JsonValue::string() const {
 }
 
 std::string JsonValue::one_of(const std::vector<std::string>& choices) const {
-  std::string allowed;
-  for (const auto& c : choices) allowed += (allowed.empty() ? "" : " | ") + ("\"" + c + "\"");
+  std::string allowed;  // words as a file writes them, or as a flag does
+  for (const auto& c : choices) allowed += (allowed.empty() ? "" : " | ") + (flags_ ? c : "\"" + c + "\"");
   if (!value_->is_string()) fail("one of " + allowed);
   const auto s = value_->get<std::string>();
   for (const auto& c : choices) {

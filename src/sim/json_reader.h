@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -34,6 +36,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& name)
 class JsonValue {
  public:
   JsonValue(const nlohmann::json& value, std::string file, std::string path);
+  /// Flag values as one object (`--param reactive.d_near=5` as {"d_near": 5}), so that they go
+  /// through the same table reader as files; messages name the flag as it was given
+  /// (`prefix` + key + "=" + its text: "--param reactive.d_near=5: expected ...").
+  static JsonValue flags(const nlohmann::json& object, std::string prefix, std::map<std::string, std::string> texts);
 
   const std::string& path() const { return path_; }
   const nlohmann::json& raw() const { return *value_; }
@@ -71,7 +77,14 @@ class JsonValue {
   long long integer_or(const std::string& key, long long fallback, long long lo, long long hi);
 
  private:
+  struct FlagNaming {
+    std::string prefix;
+    std::map<std::string, std::string> texts;
+  };
+  JsonValue(const nlohmann::json& value, std::string file, std::string path, std::shared_ptr<const FlagNaming> flags);
+  JsonValue child(const nlohmann::json& value, std::string path) const;
   std::string describe() const;
+  std::shared_ptr<const FlagNaming> flags_;  ///< Set for flag values.
   const nlohmann::json* value_;
   std::string file_;
   std::string path_;

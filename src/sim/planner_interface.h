@@ -54,17 +54,27 @@ struct Command {
   std::shared_ptr<const Path> path;
 };
 
-/// Per-decision statistics a planner may report (all optional).
+/// One statistic of a decision, named by the planner ("trials", "nodes", "depth", ...): the trial
+/// record, the summary and `porca planner-bench` carry them without knowing the planner. Names
+/// are string literals that outlive the planner (no allocation per decision).
+struct PlannerStat {
+  const char* name;
+  double value;
+};
+
+/// Per-decision statistics: the two every planner has, then the planner's own.
 struct DecisionStats {
-  double ms = 0.0;           ///< Wall time of the decision (filled by the trial loop).
-  long long trials = 0;      ///< DESPOT trials.
-  long long nodes = 0;       ///< Tree nodes / search expansions.
-  long long expansion_steps = 0;  ///< DESPOT: particle-actions stepped in expansions.
-  long long rollout_steps = 0;    ///< DESPOT: model steps simulated in rollouts.
-  int depth = 0;             ///< Deepest node reached.
-  double lower = 0.0;        ///< DESPOT root bounds.
-  double upper = 0.0;
-  bool timeout = false;      ///< The budget ran out before the search finished.
+  double ms = 0.0;       ///< Wall time of the decision (filled by the trial loop).
+  bool timeout = false;  ///< The budget ran out before the search finished.
+  std::vector<PlannerStat> values;
+
+  /// The value named `name`, or 0 when the planner reports none.
+  double value(std::string_view name) const {
+    for (const auto& v : values) {
+      if (name == v.name) return v.value;
+    }
+    return 0.0;
+  }
 };
 
 class Planner {
@@ -74,7 +84,10 @@ class Planner {
   /// Called every planner period. `rng` is the planner's own stream.
   virtual Command decide(const Observation& observation, Rng& rng) = 0;
   /// Statistics of the last decision.
-  virtual DecisionStats last_stats() const { return {}; }
+  virtual const DecisionStats& last_stats() const {
+    static const DecisionStats none;
+    return none;
+  }
   /// What a replay shows of the last decision (traces store it per decision), or null. The POMDP
   /// planners: {"bounds": [[action, lower, upper], ...], "beliefs": [[id, [p per intention]], ...]}.
   virtual nlohmann::json decision_info() const { return nullptr; }

@@ -231,8 +231,8 @@ void observe(const World& world, const Path& path, bool replanned, Observation& 
   obs.vehicles = world.other_vehicles();
 }
 
-/// The decision-time statistics of a trial (ms per decision; DESPOT trials per decision).
-void summarize_planning(const std::vector<double>& planning_ms, double trials_sum, TrialResult& r) {
+/// The decision-time statistics of a trial (ms per decision).
+void summarize_planning(const std::vector<double>& planning_ms, TrialResult& r) {
   if (planning_ms.empty()) return;
   double sum = 0.0;
   for (const double x : planning_ms) sum += x;
@@ -241,7 +241,6 @@ void summarize_planning(const std::vector<double>& planning_ms, double trials_su
   r.planning_ms_p95 = percentile(planning_ms, 0.95);
   r.planning_ms_p99 = percentile(planning_ms, 0.99);
   r.planning_ms_max = percentile(planning_ms, 1.0);
-  r.mean_despot_trials = trials_sum / static_cast<double>(planning_ms.size());
 }
 
 }  // namespace
@@ -283,7 +282,7 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
 
   if (options.on_step) options.on_step(world);
   std::vector<double> planning_ms;
-  double trials_sum = 0.0;
+  PlannerStatSums stat_sums;
   double speed = spec.start_speed;
   Observation obs;
   const double dt = simspec.physics_dt();
@@ -303,8 +302,8 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     planning_ms.push_back(ms);
-    const DecisionStats stats = planner.last_stats();
-    trials_sum += static_cast<double>(stats.trials);
+    const DecisionStats& stats = planner.last_stats();
+    stat_sums.add(stats);
     if (stats.timeout) ++r.timeouts;
     ++r.decisions;
     if (cmd.path && !cmd.path->empty()) {
@@ -344,7 +343,8 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
   r.travel_time_s = world.time();
   r.collided = r.collisions > 0;
   r.mean_speed = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
-  summarize_planning(planning_ms, trials_sum, r);
+  summarize_planning(planning_ms, r);
+  if (r.decisions > 0) r.planner_stats = stat_sums.means(static_cast<double>(r.decisions));
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
@@ -352,6 +352,27 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
     *trace += "\n],\"result\":" + r.to_json(false).dump() + "}\n";
   }
   return r;
+}
+
+void PlannerStatSums::add(const DecisionStats& stats) {
+  for (const auto& v : stats.values) {
+    auto it = std::find_if(sums_.begin(), sums_.end(), [&](const auto& s) { return s.first == v.name; });
+    if (it == sums_.end()) it = sums_.insert(sums_.end(), {v.name, 0.0});
+    it->second += v.value;
+  }
+}
+
+std::vector<std::pair<std::string, double>> PlannerStatSums::means(double decisions) const {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& [name, sum] : sums_) out.emplace_back(name, sum / decisions);
+  return out;
+}
+
+double TrialResult::planner_stat(std::string_view name) const {
+  for (const auto& [n, v] : planner_stats) {
+    if (n == name) return v;
+  }
+  return 0.0;
 }
 
 nlohmann::json TrialResult::to_json(bool with_timing) const {
@@ -371,7 +392,8 @@ nlohmann::json TrialResult::to_json(bool with_timing) const {
   j["distance_m"] = distance_m;
   j["mean_speed"] = mean_speed;
   j["decisions"] = decisions;
-  j["despot_trials_per_decision"] = mean_despot_trials;
+  // Under its first name, for every planner: trials.jsonl files from before planner_stats have it.
+  j["despot_trials_per_decision"] = planner_stat("trials");
   j["pedestrians"] = pedestrians;
   j["sim_time_s"] = sim_time_s;
   if (human_travel_time_s) {
@@ -385,6 +407,13 @@ nlohmann::json TrialResult::to_json(bool with_timing) const {
                       {"p95", planning_ms_p95},   {"p99", planning_ms_p99},
                       {"max", planning_ms_max}};
   j["timeouts"] = timeouts;
+  // With the timing: a search budgeted by wall clock (trials = 0) reports different counts
+  // in identical runs.
+  if (!planner_stats.empty()) {
+    nlohmann::json stats = nlohmann::json::object();
+    for (const auto& [name, value] : planner_stats) stats[name] = value;
+    j["planner_stats"] = std::move(stats);
+  }
   j["wall_time_s"] = wall_time_s;
   j["realtime_factor"] = realtime_factor;
   return j;
@@ -415,7 +444,11 @@ TrialResult TrialResult::from_json(const nlohmann::json& j) {
   r.planning_ms_p99 = pm.at("p99").get<double>();
   r.planning_ms_max = pm.at("max").get<double>();
   r.timeouts = j.at("timeouts").get<int>();
-  r.mean_despot_trials = j.at("despot_trials_per_decision").get<double>();
+  if (j.contains("planner_stats")) {
+    for (const auto& [name, value] : j.at("planner_stats").items()) r.planner_stats.emplace_back(name, value.get<double>());
+  } else if (const double trials = j.at("despot_trials_per_decision").get<double>(); trials != 0.0) {
+    r.planner_stats.emplace_back("trials", trials);  // a record from before planner_stats
+  }
   r.pedestrians = j.at("pedestrians").get<int>();
   r.sim_time_s = j.at("sim_time_s").get<double>();
   if (j.contains("human_travel_time_s")) {

@@ -12,6 +12,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -41,7 +43,11 @@ struct TrialResult {
   double planning_ms_mean = 0.0, planning_ms_p50 = 0.0, planning_ms_p95 = 0.0,
          planning_ms_p99 = 0.0, planning_ms_max = 0.0;
   int timeouts = 0;            ///< Decisions whose budget ran out.
-  double mean_despot_trials = 0.0;  ///< Per decision (POMDP planners; else 0).
+  /// The planner's own statistics (DecisionStats::values), each its mean per decision, in the
+  /// order the planner first reported them.
+  std::vector<std::pair<std::string, double>> planner_stats;
+  /// The mean per decision of the planner statistic `name`; 0 when it reports none.
+  double planner_stat(std::string_view name) const;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;  ///< sim_time_s / wall_time_s.
@@ -56,6 +62,17 @@ struct TrialResult {
   /// Without timing, only fields that are the same in every identical run (for traces).
   nlohmann::json to_json(bool with_timing = true) const;
   static TrialResult from_json(const nlohmann::json& j);
+};
+
+/// Sums of a planner's statistics over decisions, by name in first-reported order.
+class PlannerStatSums {
+ public:
+  void add(const DecisionStats& stats);
+  /// Means over `decisions` (a statistic a decision did not report counts as 0 there).
+  std::vector<std::pair<std::string, double>> means(double decisions) const;
+
+ private:
+  std::vector<std::pair<std::string, double>> sums_;
 };
 
 struct TrialOptions {

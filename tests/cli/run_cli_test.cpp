@@ -77,7 +77,8 @@ TEST(RunCli, ListNamesScenariosPlannersAndModels) {
     named.insert(kind + " " + name);
   }
   for (const char* s : {"stationary_crowd", "oncoming_crowd", "plaza_150"}) EXPECT_TRUE(named.count(std::string("scenario ") + s)) << s;
-  for (const auto& p : planners::planner_infos()) {
+  for (const planners::PlannerSpec* spec : planners::planner_specs()) {
+    const auto& p = *spec;
     EXPECT_TRUE(named.count("planner " + p.name)) << p.name;
     for (const auto& f : p.params) {
       EXPECT_TRUE(named.count("--param " + p.name + "." + f.name)) << p.name << "." << f.name;

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "planners/planner_fields.h"
+#include "planners/const_speed.h"
+#include "planners/pomdp/pomdp_planner.h"
+#include "planners/reactive.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/input_error.h"
@@ -45,7 +47,8 @@ TEST(PlannerFields, EveryNumericParameterRejectsValuesBeyondItsRange) {
   const auto sc = corridor();
   const planners::ScenarioContext context(sim::compile(sc));
   int checked = 0;
-  for (const auto& info : planners::planner_infos()) {
+  for (const planners::PlannerSpec* spec : planners::planner_specs()) {
+    const auto& info = *spec;
     for (const auto& f : info.params) {
       if (!numeric(f)) continue;
       const std::string key = info.name + "." + f.name;
@@ -70,7 +73,7 @@ TEST(PlannerFields, EveryNumericParameterRejectsValuesBeyondItsRange) {
 
 TEST(PlannerFields, BoundsAndDefaultsNamingScenarioFieldsFollowTheScenario) {
   const auto sc = corridor();
-  const auto speed = planners::read_params(planners::const_speed_fields(), "const-speed", {}, planners::resolver(sc));
+  const auto speed = planners::read_planner_params(planners::const_speed_fields(), "const-speed", {}, planners::resolver(sc));
   EXPECT_DOUBLE_EQ(speed.speed, 0.5);  // vehicle.default_speed
   const planners::ScenarioContext context(sim::compile(sc));
   EXPECT_EQ(error_of(context, "const-speed", "const-speed.speed=0.8"), "");
@@ -81,10 +84,10 @@ TEST(PlannerFields, BoundsAndDefaultsNamingScenarioFieldsFollowTheScenario) {
 TEST(PlannerFields, AFieldBoundedByAnEarlierOneIsCheckedAndClampedAgainstIt) {
   planners::PlannerParams p;
   p.add("reactive.d_near=5");
-  const auto r = planners::read_params(planners::reactive_fields(), "reactive", p, {});
+  const auto r = planners::read_planner_params(planners::reactive_fields(), "reactive", p, {});
   EXPECT_DOUBLE_EQ(r.d_far, 5.0);  // default 4, at least d_near
   p.add("reactive.d_far=4.5");
-  EXPECT_THROW(planners::read_params(planners::reactive_fields(), "reactive", p, {}), InputError);
+  EXPECT_THROW(planners::read_planner_params(planners::reactive_fields(), "reactive", p, {}), InputError);
 }
 
 TEST(PlannerFields, ThePomdpPlannersDifferOnlyInTheirModel) {
@@ -106,18 +109,40 @@ TEST(PlannerFields, ThePomdpPlannersDifferOnlyInTheirModel) {
 TEST(PlannerFields, InfinityIsAllowedWhereTheTableSaysSo) {
   planners::PlannerParams p;
   p.add("pomdp-porca.rollout_model_range=inf");
-  const auto c = planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {});
+  const auto c = planners::read_planner_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {});
   EXPECT_TRUE(std::isinf(c.pomdp.rollout_model_range));
   EXPECT_EQ(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range, 0.0);
   planners::PlannerParams zero, negative;
   zero.add("pomdp-porca.rollout_model_range=0");
-  EXPECT_EQ(planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", zero, {}).pomdp.rollout_model_range,
+  EXPECT_EQ(planners::read_planner_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", zero, {}).pomdp.rollout_model_range,
             0.0);
   negative.add("pomdp-porca.rollout_model_range=-0.1");
-  EXPECT_THROW(planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", negative, {}), InputError);
+  EXPECT_THROW(planners::read_planner_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", negative, {}), InputError);
   planners::PlannerParams q;
   q.add("reactive.d_near=inf");
-  EXPECT_THROW(planners::read_params(planners::reactive_fields(), "reactive", q, {}), InputError);
+  EXPECT_THROW(planners::read_planner_params(planners::reactive_fields(), "reactive", q, {}), InputError);
+}
+
+TEST(PlannerFields, TheOrderOfTheFlagsNeverChangesTheVerdict) {
+  // One reader, in table order: d_far's bound is d_near whichever flag came first.
+  const auto sc = corridor();
+  const planners::ScenarioContext context(sim::compile(sc));
+  for (const auto& [first, second] : {std::pair{"reactive.d_near=5", "reactive.d_far=4.5"},
+                                      std::pair{"reactive.d_far=4.5", "reactive.d_near=5"}}) {
+    planners::PlannerParams p;
+    p.add(first);
+    p.add(second);
+    try {
+      planners::configure_planner("reactive", context, p);
+      ADD_FAILURE() << "accepted d_far < d_near";
+    } catch (const InputError& e) {
+      EXPECT_STREQ(e.what(), "--param reactive.d_far=4.5: expected a number in [5, 50]");
+    }
+  }
+  planners::PlannerParams ok;
+  ok.add("reactive.d_far=6");
+  ok.add("reactive.d_near=5");
+  EXPECT_EQ(planners::configure_planner("reactive", context, ok).number("d_far"), 6.0);
 }
 
 TEST(PlannerFields, ChoicesAreCheckedAgainstTheirList) {
@@ -127,7 +152,7 @@ TEST(PlannerFields, ChoicesAreCheckedAgainstTheirList) {
             "--param pomdp-porca.belief_likelihood=exact: expected one of pref-vel | model");
   planners::PlannerParams p;
   p.add("pomdp-porca.rollout_policy=stop-short");
-  EXPECT_EQ(planners::read_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {}).pomdp.rollout_policy,
+  EXPECT_EQ(planners::read_planner_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {}).pomdp.rollout_policy,
             planners::DrivingPomdpParams::RolloutPolicy::kStopShort);
 }
 

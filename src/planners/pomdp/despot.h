@@ -59,7 +59,7 @@ struct StepOutcome {
 };
 
 /// A search's budget and shape. These defaults are generic (RockSample uses them); the driving
-/// planners' own are their parameter table's (planners/planner_fields.cpp).
+/// planners' own are their parameter table's (planners/pomdp/pomdp_planner.cpp).
 struct DespotParams {
   int scenarios = 500;             ///< K, >= 1: particles (scenarios) per search.
   int max_depth = 90;              ///< D, >= 1: tree depth limit.

@@ -84,7 +84,7 @@ struct DrivingPomdpParams {
   /// model), pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
   /// Infinity (this struct's default): rollouts use the full model, the exact DESPOT lower bound.
-  /// 0 (the POMDP planners' default, planner_fields.cpp): only people touching the footprint run
+  /// 0 (the POMDP planners' default, pomdp_planner.cpp): only people touching the footprint run
   /// the model. Trade-off: the smaller, the cheaper the rollouts (1 m made plaza decisions 2.8x
   /// faster than exact, 0 another 1.2-1.5x) and the more pessimistic they are near people:
   /// walkers walk into the vehicle, and people standing who began to step aside in the tree stop

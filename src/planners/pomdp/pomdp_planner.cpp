@@ -2,7 +2,149 @@
 
 #include <algorithm>
 
+#include "models/model_registry.h"
+#include "sim/input_error.h"
+
 namespace porca::planners {
+
+namespace {
+
+using sim::above;
+using sim::in;
+
+/// The driving planners' search at the paper's K = 100 scenarios, with a fixed 100 trials per
+/// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
+/// any thread count; `trials=0` searches for time_per_move instead. Rollouts keep their 6 steps;
+/// in them (the lower bound only: the tree keeps the full model) pedestrians walk by Pref-Vel
+/// unless they touch the footprint (rollout_model_range 0). Measured on the whole 300-trial
+/// table against 1 m, the default before: the same success and collision rates, the standing
+/// crowd crossed sooner (its travel time now agrees with the paper's budget's, where 1 m's did
+/// not), the table about a third cheaper (docs/PERFORMANCE.md). Tried and withdrawn before:
+/// 3-step rollouts with 3 m, under which POMDP-Pref-Vel stood still before the stationary crowd.
+PomdpConfig pomdp_defaults(std::string motion_model) {
+  PomdpConfig c;
+  c.despot.scenarios = 100;
+  c.despot.max_trials = 100;
+  c.despot.time_per_move = 0.3;
+  c.despot.max_depth = 90;
+  c.despot.rollout_depth = 6;
+  c.despot.continue_rollouts = true;  // a PORCA step costs far more than a state copy
+  // With threads > 1: a rollout costs tens of microseconds, a fork a few, so even the three
+  // rollouts of a one-particle node's expansion (most nodes below the root) are shared.
+  c.despot.parallel_min_particles = 2;
+  c.pomdp.rollout_model_range = 0.0;
+  c.motion_model = std::move(motion_model);
+  return c;
+}
+
+sim::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model) {
+  using F = sim::Fields<PomdpConfig>;
+  return sim::FieldTable<PomdpConfig>(pomdp_defaults(default_model), {
+      F::integer("scenarios", in(1.0, 100000.0), [](auto& c) -> auto& { return c.despot.scenarios; },
+                 "K: sampled scenarios (particles) per search; the paper's is 100"),
+      F::integer("trials", in(0.0, 1e7), [](auto& c) -> auto& { return c.despot.max_trials; },
+                 "DESPOT trials per decision (fixed: reproducible); 0: search for time_per_move instead"),
+      F::number("time_per_move", "s", in(0.0, 60.0), [](auto& c) -> auto& { return c.despot.time_per_move; },
+                "wall-clock budget per decision when trials = 0 (the paper's 0.3 s)"),
+      F::integer("max_depth", in(1.0, 500.0), [](auto& c) -> auto& { return c.despot.max_depth; }, "D: tree depth limit"),
+      F::integer("rollout_depth", in(0.0, 500.0), [](auto& c) -> auto& { return c.despot.rollout_depth; },
+                 "default-policy steps at a new node"),
+      F::number("xi", "", above(0.0, 1.0), [](auto& c) -> auto& { return c.despot.xi; },
+                "target gap fraction of the weighted excess uncertainty"),
+      F::number("lambda", "", in(0.0, 100.0), [](auto& c) -> auto& { return c.despot.lambda; },
+                "regularisation per belief node"),
+      F::integer("threads", in(1.0, 64.0), [](auto& c) -> auto& { return c.despot.threads; },
+                 "OpenMP threads inside one search (the same tree and action at any count); for a single run "
+                 "on idle cores: the search forks for every expansion, so trials run side by side by bench "
+                 "--threads should keep 1"),
+      F::integer("max_pedestrians", in(0.0, 100.0), [](auto& c) -> auto& { return c.pomdp.max_pedestrians; },
+                 "the nearest this many pedestrians are in the POMDP's state (the paper's n)"),
+      F::number("range", "m", above(0.0, 100.0), [](auto& c) -> auto& { return c.pomdp.range; },
+                "pedestrians farther from the vehicle are left out"),
+      F::number("pedestrian_noise", "m", in(0.0, 5.0), [](auto& c) -> auto& { return c.pomdp.pedestrian_noise; },
+                "std. dev. of a pedestrian's position noise per step at walking speed"),
+      F::number("observation_cell", "m", above(0.0, 10.0), [](auto& c) -> auto& { return c.pomdp.observation_cell; },
+                "cell of the observation hash: positions in one cell are one observation"),
+      F::number("collision_margin", "m", in(0.0, 1.0), [](auto& c) -> auto& { return c.pomdp.collision_margin; },
+                "closer to the footprint than this counts as a collision inside the POMDP"),
+      F::choice("rollout_policy", {"brake-near", "stop-short"},
+                [](const PomdpConfig& c) {
+                  return std::string(c.pomdp.rollout_policy == DrivingPomdpParams::RolloutPolicy::kStopShort ? "stop-short"
+                                                                                                            : "brake-near");
+                },
+                [](PomdpConfig& c, const std::string& w) {
+                  c.pomdp.rollout_policy = w == "stop-short" ? DrivingPomdpParams::RolloutPolicy::kStopShort
+                                                             : DrivingPomdpParams::RolloutPolicy::kBrakeNear;
+                },
+                "the rollouts' default policy: brake-near decelerates within 3 m of a pedestrian ahead, stop-short "
+                "keeps a speed that stops rollout_stop_margin short of them"),
+      F::choice("leaf_value", {"keep-speed", "resume"},
+                [](const PomdpConfig& c) {
+                  return std::string(c.pomdp.leaf == DrivingPomdpParams::LeafValue::kResume ? "resume" : "keep-speed");
+                },
+                [](PomdpConfig& c, const std::string& w) {
+                  c.pomdp.leaf = w == "resume" ? DrivingPomdpParams::LeafValue::kResume
+                                               : DrivingPomdpParams::LeafValue::kKeepSpeed;
+                },
+                "the value after a truncated rollout: keep-speed keeps its last speed to the goal, resume "
+                "accelerates at once to v_max (the upper bound's value from there)"),
+      F::number("rollout_stop_margin", "m", in(0.0, 10.0), [](auto& c) -> auto& { return c.pomdp.stop_margin; },
+                "stop-short's margin"),
+      F::number("rollout_model_range", "m", in(0.0, 1000.0),
+                [](auto& c) -> auto& { return c.pomdp.rollout_model_range; },
+                "in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; 0: all but "
+                "those touching it; inf: exact)")
+          .infinity_allowed(),
+      F::number("belief_sigma", "m/s", above(0.0, 10.0), [](auto& c) -> auto& { return c.belief.sigma; },
+                "spread of observed velocities around an intention's prediction"),
+      F::choice("belief_likelihood", {"pref-vel", "model"},
+                [](const PomdpConfig& c) {
+                  return std::string(c.belief.likelihood == Likelihood::kModel ? "model" : "pref-vel");
+                },
+                [](PomdpConfig& c, const std::string& w) {
+                  c.belief.likelihood = w == "model" ? Likelihood::kModel : Likelihood::kPrefVel;
+                },
+                "what an intention predicts in the belief update: pref-vel walks straight to the goal, model uses "
+                "the planner's motion model"),
+      F::choice("motion_model", std::vector<std::string>(models::motion_model_names().begin(), models::motion_model_names().end()), &PomdpConfig::motion_model,
+                "the pedestrians' model inside the POMDP"),
+  });
+}
+
+PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
+  return make_planner_spec<PomdpConfig>(
+      name, std::move(summary), pomdp_fields(name),
+      [name](const PomdpConfig& c, const ScenarioContext& context) {
+        return std::make_unique<PomdpPlanner>(name, context.shared_scenario(),
+                                              models::make_motion_model(c.motion_model, context.scenario().crowd.params),
+                                              c.despot, c.pomdp, c.belief);
+      },
+      [](const PomdpConfig& c, const std::string& planner) {
+        if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
+          throw InputError("--param " + planner + ".time_per_move: must be > 0 when " + planner + ".trials=0");
+        }
+      });
+}
+
+}  // namespace
+
+const sim::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner) {
+  static const sim::FieldTable<PomdpConfig> porca = make_pomdp_fields("porca");
+  static const sim::FieldTable<PomdpConfig> pref_vel = make_pomdp_fields("pref-vel");
+  return planner == "pomdp-porca" ? porca : pref_vel;
+}
+
+const PlannerSpec& pomdp_pref_vel_spec() {
+  static const PlannerSpec spec =
+      pomdp_spec("pomdp-pref-vel", "DESPOT on the intention POMDP with Pref-Vel pedestrians inside (intentions only)");
+  return spec;
+}
+
+const PlannerSpec& pomdp_porca_spec() {
+  static const PlannerSpec spec =
+      pomdp_spec("pomdp-porca", "DESPOT on the intention POMDP with PORCA pedestrians inside (the paper's planner)");
+  return spec;
+}
 
 PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
@@ -62,14 +204,13 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   DespotStats ds;
   const int a = despot_->search(particles_, rng.next(), &ds);
   root_actions_ = despot_->root_actions();
-  stats_ = {};
-  stats_.trials = ds.trials;
-  stats_.nodes = ds.nodes;
-  stats_.expansion_steps = ds.particle_steps;
-  stats_.rollout_steps = ds.rollout_steps;
-  stats_.depth = ds.max_depth;
-  stats_.lower = ds.lower;
-  stats_.upper = ds.upper;
+  stats_.values = {{"trials", static_cast<double>(ds.trials)},
+                   {"nodes", static_cast<double>(ds.nodes)},
+                   {"expansion_steps", static_cast<double>(ds.particle_steps)},
+                   {"rollout_steps", static_cast<double>(ds.rollout_steps)},
+                   {"depth", static_cast<double>(ds.max_depth)},
+                   {"lower", ds.lower},
+                   {"upper", ds.upper}};
   sim::Command c;
   c.action = speed_action(a);
   return c;

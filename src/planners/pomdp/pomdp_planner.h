@@ -11,9 +11,23 @@
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/driving_pomdp.h"
+#include "planners/planner_spec.h"
 #include "sim/planner_interface.h"
 
 namespace porca::planners {
+
+/// Everything POMDP-PORCA and POMDP-Pref-Vel read: the search, the model, the belief.
+struct PomdpConfig {
+  DespotParams despot;
+  DrivingPomdpParams pomdp;
+  BeliefParams belief;
+  std::string motion_model;  ///< The model inside the POMDP (models/model_registry.h).
+};
+
+/// `planner`: "pomdp-porca" or "pomdp-pref-vel" (they differ in the default motion model).
+const sim::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner);
+const PlannerSpec& pomdp_porca_spec();
+const PlannerSpec& pomdp_pref_vel_spec();
 
 class PomdpPlanner final : public sim::Planner {
  public:
@@ -23,7 +37,7 @@ class PomdpPlanner final : public sim::Planner {
                const DrivingPomdpParams& pomdp, const BeliefParams& belief);
   std::string_view name() const override { return name_; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
-  sim::DecisionStats last_stats() const override { return stats_; }
+  const sim::DecisionStats& last_stats() const override { return stats_; }
   /// The root's action bounds and the belief of the (at most kTracedBeliefs) nearest pedestrians.
   nlohmann::json decision_info() const override;
   static constexpr std::size_t kTracedBeliefs = 5;
