@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "models/model_registry.h"
+#include "sim/model_spec.h"
 #include "models/preferred_velocity.h"
 #include "sim/crowd_file.h"
 #include "sim/crowd_sim.h"
@@ -37,10 +37,9 @@ struct CrowdOptions {
 };
 
 void run_crowd(const CrowdOptions& o) {
-  models::PorcaParams params;
-  params.orca = {o.time_horizon, o.time_horizon_obst, o.neighbor_dist, o.max_neighbors};
-  const auto model = models::make_motion_model(o.model, params);
-  if (!model) throw InputError("--model: unknown model '" + o.model + "'");
+  const nlohmann::json params = {{"time_horizon", o.time_horizon}, {"time_horizon_obst", o.time_horizon_obst},
+                                 {"neighbor_dist", o.neighbor_dist}, {"max_neighbors", o.max_neighbors}};
+  const auto model = sim::make_model(o.model, params, "porca crowd --model " + o.model);
 
   // Read and validate everything before the output file is touched.
   prepare_output_file(o.out, o.force, "--out");
@@ -96,12 +95,10 @@ double time_circle(const models::MotionModel& model, const BenchOptions& o) {
 }
 
 void run_crowd_bench(const BenchOptions& o) {
-  if (o.model != "orca" && o.model != "porca") {
-    throw InputError("--model: '" + o.model + "' is not benchmarked (orca or porca)");
-  }
-  models::PorcaParams params;
-  params.orca = {10.0, 10.0, 15.0, 10};
-  const auto model = models::make_motion_model(o.model, params);
+  // The reference library's Circle example's values (its neighbour distance 15 m, horizons 10 s).
+  const nlohmann::json params = {{"time_horizon", 10.0}, {"time_horizon_obst", 10.0}, {"neighbor_dist", 15.0},
+                                 {"max_neighbors", 10}};
+  const auto model = sim::make_model(o.model, params, "porca crowd-bench --model " + o.model);
   std::vector<double> walls;
   for (int r = 0; r < o.repeats; ++r) walls.push_back(time_circle(*model, o));
   std::vector<double> sorted = walls;
@@ -131,7 +128,7 @@ void add_crowd_commands(CLI::App& app) {
       ->required();
   crowd->add_option("--obstacles", crowd_opts->obstacles,
                     "Obstacles JSON: {\"obstacles\": [[[x,y],...],...]}, counter-clockwise");
-  crowd->add_option("--model", crowd_opts->model, "orca | porca | const-vel | pref-vel")
+  crowd->add_option("--model", crowd_opts->model, "a motion model (porca list)")
       ->capture_default_str();
   crowd->add_option("--dt", crowd_opts->dt, "Time step (s)")
       ->check(CLI::PositiveNumber)
@@ -160,7 +157,7 @@ void add_crowd_commands(CLI::App& app) {
   auto bench_opts = std::make_shared<BenchOptions>();
   CLI::App* bench = app.add_subcommand(
       "crowd-bench", "Time the Circle benchmark (N agents to their antipodes) and print JSON");
-  bench->add_option("--model", bench_opts->model, "orca | porca")->capture_default_str();
+  bench->add_option("--model", bench_opts->model, "a motion model (porca list)")->capture_default_str();
   bench->add_option("--n", bench_opts->n, "Agents")->check(CLI::Range(1, 100000))->required();
   bench->add_option("--steps", bench_opts->steps, "Steps per repeat")
       ->check(CLI::Range(1, 100000))

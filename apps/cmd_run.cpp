@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "models/model_registry.h"
+#include "sim/model_spec.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
@@ -113,8 +113,11 @@ void list() {
       std::cout << "            --param " << p->name << "." << param.name << "  " << sim::describe_field(param) << "\n";
     }
   }
-  for (const auto m : models::motion_model_names()) {
-    std::cout << "model     " << m << "  " << models::motion_model_summary(m) << "\n";
+  for (const sim::ModelSpec* m : sim::model_specs()) {
+    std::cout << "model     " << m->name << "  " << m->summary << "\n";
+    for (const auto& param : m->params) {
+      std::cout << "            crowd.params." << param.name << "  " << sim::describe_field(param) << "\n";
+    }
   }
 }
 

@@ -5,7 +5,6 @@ add_executable(models_tests
   models/agent_grid_test.cpp
   models/agent_kd_tree_test.cpp
   models/linear_program_test.cpp
-  models/motion_model_test.cpp
   models/obstacle_set_test.cpp
   models/orca_test.cpp
   models/patience_test.cpp
@@ -20,7 +19,8 @@ target_compile_definitions(models_tests PRIVATE
 gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp sim/path_test.cpp sim/files_test.cpp
-  sim/field_table_test.cpp)
+  sim/field_table_test.cpp
+  sim/model_spec_test.cpp)
 # The world's tests use the world alone: no planner library (scripted planners in sim_test_util.h).
 target_link_libraries(sim_tests PRIVATE porca_sim GTest::gtest_main OpenMP::OpenMP_CXX porca_flags)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)

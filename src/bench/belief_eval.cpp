@@ -1,3 +1,4 @@
+#include "sim/model_spec.h"
 #include "bench/belief_eval.h"
 
 #include <omp.h>
@@ -8,7 +9,6 @@
 #include <memory>
 
 #include "bench/stats.h"
-#include "models/model_registry.h"
 #include "planners/const_speed.h"
 #include "planners/registry.h"
 #include "planners/pomdp/belief.h"
@@ -109,7 +109,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   }
   const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
   const sim::Scenario& scenario = *compiled;
-  const auto model = models::make_motion_model(c.model, scenario.crowd.params);
+  const auto model = sim::make_model(c.model, scenario.crowd.params, "--model");
   const planners::ScenarioContext context(compiled);
 
   std::vector<std::vector<Samples>> per_trial(static_cast<std::size_t>(c.trials));

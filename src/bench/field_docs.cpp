@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "planners/registry.h"
+#include "sim/model_spec.h"
 #include "sim/input_error.h"
 #include "sim/scenario_fields.h"
 
@@ -27,6 +28,9 @@ std::string read_text(const std::string& path) {
 std::vector<std::pair<std::string, std::string>> field_tables() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [name, specs] : sim::scenario_field_specs()) out.emplace_back(name, sim::markdown_table(specs));
+  for (const sim::ModelSpec* m : sim::model_specs()) {
+    if (!m->params.empty()) out.emplace_back("model." + m->name, sim::markdown_table(m->params));
+  }
   for (const planners::PlannerSpec* p : planners::planner_specs()) {
     out.emplace_back("planner." + p->name, sim::markdown_table(p->params));
   }

@@ -1,3 +1,4 @@
+#include "sim/model_spec.h"
 #include "bench/import.h"
 
 #include <algorithm>
@@ -144,9 +145,7 @@ void check_config(const ImportConfig& c) {
   if (c.crowd != "replay" && c.crowd != "reactive") {
     throw InputError("--crowd " + c.crowd + ": unknown crowd (replay | reactive)");
   }
-  if (c.model != "porca" && c.model != "orca" && c.model != "social-force") {
-    throw InputError("--model " + c.model + ": unknown model (porca | orca | social-force)");
-  }
+  (void)sim::model_spec(c.model, "--model");  // every registered model may move a reactive crowd
   if (c.format != "vci" && c.format != "ethucy" && c.format != "obsmat") {
     throw InputError("--format " + c.format + ": unknown format (vci | ethucy | obsmat)");
   }

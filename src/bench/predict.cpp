@@ -1,3 +1,4 @@
+#include "sim/model_spec.h"
 #include "bench/predict.h"
 
 #include <omp.h>
@@ -7,7 +8,6 @@
 #include <memory>
 
 #include "bench/stats.h"
-#include "models/model_registry.h"
 #include "models/preferred_velocity.h"
 #include "models/vehicle_footprint.h"
 #include "sim/input_error.h"
@@ -108,14 +108,7 @@ std::vector<std::pair<std::size_t, std::size_t>> clip_windows(const Clip& clip) 
 namespace {
 
 void check_models(const std::vector<std::string>& models) {
-  for (const auto& m : models) {
-    const auto& names = models::motion_model_names();
-    if (std::find(names.begin(), names.end(), m) == names.end()) {
-      std::string known;
-      for (const auto n : names) known += (known.empty() ? "" : ", ") + std::string(n);
-      throw InputError("--models: unknown model '" + m + "' (" + known + ")");
-    }
-  }
+  for (const auto& m : models) (void)sim::model_spec(m, "--models");
 }
 
 /// Every clip's prediction windows, with their splits (first of its track, moving, near a moving
@@ -286,12 +279,12 @@ nlohmann::json evaluate_dataset(const Dataset& data, const PredictParams& params
   const std::size_t nm = params.models.size();
   std::vector<std::vector<Outcome>> outcome(nm, std::vector<Outcome>(windows.size()));
   std::vector<std::unique_ptr<models::MotionModel>> sims(nm);
-  models::PorcaParams mp;  // the paper's pedestrian values (docs/TABLE1.md)
-  mp.orca.time_horizon = params.time_horizon;
+  // The paper's pedestrian values (docs/TABLE1.md): each model's defaults but ORCA's horizon.
+  const nlohmann::json mp = {{"time_horizon", params.time_horizon}};
   for (std::size_t m = 0; m < nm; ++m) {
     // Const-Vel and Pref-Vel extrapolate the track itself (below); the others simulate everyone.
     if (params.models[m] != "const-vel" && params.models[m] != "pref-vel") {
-      sims[m] = models::make_motion_model(params.models[m], mp);
+      sims[m] = sim::make_model(params.models[m], mp, "--time-horizon");
     }
   }
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();

@@ -3,7 +3,6 @@ add_library(porca_models STATIC
   agent_grid.cpp
   agent_kd_tree.cpp
   linear_program.cpp
-  model_registry.cpp
   motion_model.cpp
   obstacle_set.cpp
   orca.cpp

@@ -2,6 +2,7 @@
 add_library(porca_sim STATIC
   crowd_file.cpp
   crowd_sim.cpp
+  model_specs.cpp
   field_table.cpp
   json_reader.cpp
   path.cpp

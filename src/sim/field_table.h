@@ -168,12 +168,17 @@ class FieldTable {
   /// `outer` resolves the fields outside the table that bounds and defaults name (a planner's
   /// `vehicle.max_speed`). The one reader of scenario parts and of `--param` values alike.
   void read(JsonValue& object, T& out, const Resolve& outer = {}) const {
+    read_fields(object, out, outer);
+    object.finish();
+  }
+  /// The same without refusing the keys it does not know: for an object several tables share
+  /// (crowd.params: each model reads its own keys; the caller finishes the object).
+  void read_fields(JsonValue& object, T& out, const Resolve& outer = {}) const {
     for (const auto& f : fields_) {
       if (f.applies && !f.applies(out)) continue;
       read_field(object, f, out, outer);
       if (f.check) f.check(object, out);
     }
-    object.finish();
   }
 
   /// The value an absent field takes: its default (or `default_from`), clamped into its range.

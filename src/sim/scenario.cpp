@@ -1,3 +1,4 @@
+#include "sim/model_spec.h"
 #include "sim/scenario.h"
 
 #include <algorithm>
@@ -5,7 +6,6 @@
 #include <filesystem>
 #include <limits>
 
-#include "models/model_registry.h"
 #include "models/vehicle_footprint.h"
 #include "sim/input_error.h"
 #include "sim/json_reader.h"
@@ -171,7 +171,7 @@ Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
 
 ScenarioPtr compile(Scenario spec) {
   spec.obstacle_set = std::make_shared<const models::ObstacleSet>(spec.obstacles);
-  spec.crowd_model = models::make_motion_model(spec.crowd.model, spec.crowd.params);
+  spec.crowd_model = make_model(spec.crowd.model, spec.crowd.params, spec.file, "/crowd/params");
   return std::make_shared<const Scenario>(std::move(spec));
 }
 

@@ -15,7 +15,6 @@
 
 #include "models/motion_model.h"
 #include "models/obstacle_set.h"
-#include "models/porca.h"
 
 namespace porca::sim {
 
@@ -121,7 +120,9 @@ struct GeneratorSpec {
 
 struct CrowdSpec {
   std::string model = "porca";    ///< Motion model of the simulated crowd.
-  models::PorcaParams params;     ///< Its parameters (ORCA uses params.orca only).
+  /// Every model's parameters (crowd.params, sim/model_spec.h): an object each model reads its
+  /// own keys from; empty: every model's defaults.
+  nlohmann::json params = nlohmann::json::object();
   std::vector<PedestrianSpec> pedestrians;
   std::vector<GeneratorSpec> generators;
   AtGoal at_goal = AtGoal::kStop;

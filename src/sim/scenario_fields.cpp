@@ -1,3 +1,4 @@
+#include "sim/model_spec.h"
 #include "sim/scenario_fields.h"
 
 #include <algorithm>
@@ -5,7 +6,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "models/model_registry.h"
 #include "sim/crowd_file.h"
 #include "sim/input_error.h"
 #include "sim/text_format.h"
@@ -155,36 +155,6 @@ const FieldTable<VehicleSpec>& vehicle_fields() {
   return table;
 }
 
-const FieldTable<models::PorcaParams>& crowd_params_fields() {
-  using F = Fields<models::PorcaParams>;
-  static const FieldTable<models::PorcaParams> table(models::PorcaParams{}, {
-      F::number("time_horizon", "s", above(0.0, 100.0), [](auto& p) -> auto& { return p.orca.time_horizon; },
-                "ORCA's horizon between agents: longer reacts earlier and to more people"),
-      F::number("time_horizon_obst", "s", above(0.0, 100.0),
-                [](auto& p) -> auto& { return p.orca.time_horizon_obst; }, "the same for static obstacles"),
-      F::number("neighbor_dist", "m", above(0.0, 1000.0), [](auto& p) -> auto& { return p.orca.neighbor_dist; },
-                "only agents closer than this are neighbours"),
-      F::integer("max_neighbors", in(0.0, 1000.0), [](auto& p) -> auto& { return p.orca.max_neighbors; },
-                 "at most this many nearest neighbours make constraints"),
-      F::number("vehicle_margin", "m", in(0.0, 5.0), [](auto& p) -> auto& { return p.orca.vehicle_margin; },
-                "extra clearance pedestrians keep from the vehicle"),
-      F::number("patience_threshold", "x pref speed", in(0.0, 1.0),
-                [](auto& p) -> auto& { return p.patience.threshold_ratio; },
-                "below this share of the preferred speed a pedestrian counts as stuck (PORCA)"),
-      F::number("patience_min", "", in(0.01, 1.0), [](auto& p) -> auto& { return p.patience.min_patience; },
-                "the lowest patience, rho_min (PORCA)"),
-      F::number("patience_decay_time", "s", above(0.0, 1000.0),
-                [](auto& p) -> auto& { return p.patience.decay_time; },
-                "patience decays as exp(-t / this) while stuck (PORCA)"),
-      F::number("responsibility_ramp", "m", above(0.0, 100.0),
-                [](auto& p) -> auto& { return p.responsibility.ramp_distance; },
-                "a pedestrian's share of avoiding the vehicle grows below this gap (PORCA)"),
-      F::number("responsibility_max", "", in(0.5, 1.0), [](auto& p) -> auto& { return p.responsibility.max_share; },
-                "the share at zero gap (PORCA)"),
-  });
-  return table;
-}
-
 FieldTable<PedestrianSpec> pedestrian_fields(int goal_count) {
   using F = Fields<PedestrianSpec>;
   const auto simulated = [](const PedestrianSpec& p) { return !p.replayed(); };
@@ -285,15 +255,16 @@ FieldTable<GeneratorSpec> generator_fields(int goal_count) {
 FieldTable<CrowdSpec> crowd_fields(const Scenario& context) {
   using F = Fields<CrowdSpec>;
   const int goal_count = static_cast<int>(context.goals.size());
-  std::vector<std::string> models;
-  for (const auto n : models::motion_model_names()) models.emplace_back(n);
   return FieldTable<CrowdSpec>(CrowdSpec{}, {
-      F::choice("model", models, &CrowdSpec::model, "the motion model that moves the simulated crowd (docs/MODELS.md)"),
-      F::value("params", "object (crowd.params)", object_schema(crowd_params_fields().specs()), "model defaults",
+      F::choice("model", model_names(), &CrowdSpec::model, "the motion model that moves the simulated crowd (docs/MODELS.md)"),
+      F::value("params", "object (crowd.params)", object_schema(crowd_param_specs()), "model defaults",
                [](JsonValue& o, CrowdSpec& c) {
-                 if (auto p = o.find("params")) read_object(*p, crowd_params_fields(), c.params);
+                 if (auto p = o.find("params")) {
+                   check_crowd_params(*p);
+                   c.params = p->raw();
+                 }
                },
-               "the model's parameters (ORCA uses the first five)"),
+               "every model's parameters: each model reads its own keys (docs/MODELS.md)"),
       F::value("pedestrians", "array (crowd.pedestrians[])", array_of(object_schema(pedestrian_fields(0).specs())), "[]",
                [&context, goal_count](JsonValue& o, CrowdSpec& c) {
                  const auto peds = o.find("pedestrians");
@@ -529,7 +500,7 @@ std::vector<std::pair<std::string, std::vector<FieldSpec>>> scenario_field_specs
       {"vehicle", vehicle_fields().specs()},
       {"vehicle.start", start_fields().specs()},
       {"crowd", crowd_fields(Scenario{}).specs()},
-      {"crowd.params", crowd_params_fields().specs()},
+      {"crowd.params", crowd_param_specs()},
       {"crowd.pedestrians[]", pedestrian_fields(0).specs()},
       {"crowd.generators[]", generator_fields(0).specs()},
       {"simulation", simulation_fields().specs()},

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
-#include "models/model_registry.h"
+#include "sim/model_spec.h"
 #include "planners/registry.h"
 
 namespace porca::testing {
@@ -84,7 +84,7 @@ TEST(RunCli, ListNamesScenariosPlannersAndModels) {
       EXPECT_TRUE(named.count("--param " + p.name + "." + f.name)) << p.name << "." << f.name;
     }
   }
-  for (const auto m : models::motion_model_names()) EXPECT_TRUE(named.count("model " + std::string(m))) << m;
+  for (const auto& m : sim::model_names()) EXPECT_TRUE(named.count("model " + m)) << m;
 }
 
 struct BadRun {

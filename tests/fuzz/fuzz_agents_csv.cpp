@@ -1,6 +1,6 @@
 // The agents CSV of `porca crowd`, then one crowd step of what it accepts.
 #include "fuzz_util.h"
-#include "models/model_registry.h"
+#include "models/porca.h"
 #include "models/motion_model.h"
 #include "sim/crowd_file.h"
 #include "sim/input_error.h"
@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (specs.size() > 300) return 0;
     std::vector<models::Agent> agents;
     for (const auto& s : specs) agents.push_back(s.agent);
-    const auto model = models::make_motion_model("porca", {});
+    const auto model = std::make_unique<models::Porca>();
     models::ModelWorkspace ws;
     models::step_crowd(*model, agents, nullptr, {}, 0.1, ws);
   } catch (const InputError&) {

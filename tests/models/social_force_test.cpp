@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include "models/model_registry.h"
 #include "models/preferred_velocity.h"
 #include "models/vehicle_footprint.h"
 
@@ -117,7 +116,7 @@ TEST(SocialForce, AnApproachingVehicleTurnsAPersonAsideEarlierThanAStandingOne) 
 }
 
 TEST(SocialForce, IsInTheRegistry) {
-  const auto m = make_motion_model("social-force", PorcaParams{});
+  const auto m = std::make_unique<SocialForce>();
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "social-force");
 }

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "models/model_registry.h"
+#include "sim/model_spec.h"
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/driving_pomdp.h"
@@ -228,7 +228,7 @@ TEST(Belief, TheModelLikelihoodWithPrefVelInsideIsThePrefVelLikelihood) {
   // its goal, so its belief moves less.
   const auto s = scenario_from(corridor_json(nlohmann::json::parse(
       R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
-  const auto pref = models::make_motion_model("pref-vel", s.crowd.params);
+  const auto pref = sim::make_model("pref-vel", s.crowd.params);
   planners::BeliefParams with_model;
   with_model.likelihood = planners::Likelihood::kModel;
   planners::IntentionBelief free_belief(s.goals), model_belief(s, *pref, with_model);
@@ -269,7 +269,7 @@ TEST(Belief, StandingStillMeansStopAndTracksComeAndGo) {
 TEST(DrivingPomdp, RewardsAreThePapers) {
   const auto s = scenario_from(corridor_json(nlohmann::json::parse(
       R"({"pedestrians": [{"position": [10, 3], "intention": "stop"}]})")));
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});
   EXPECT_DOUBLE_EQ(pomdp.reward(0.5, 1, true, false), -1000.0 * (0.25 + 0.5));
@@ -299,7 +299,7 @@ TEST(DrivingPomdp, RewardsAreThePapers) {
 TEST(DrivingPomdp, CollisionMarginWidensTheFootprint) {
   const auto s = scenario_from(corridor_json(nlohmann::json::parse(
       R"({"pedestrians": [{"position": [10, 3], "intention": "stop"}]})")));
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   // A pedestrian 0.03 m beside the footprint's flank (half width + radius + 0.03).
   planners::DrivingPomdp::State st;

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "models/model_registry.h"
+#include "sim/model_spec.h"
 #include "planners/pomdp/driving_pomdp.h"
 #include "planners/trial_setup.h"
 #include "sim/vehicle.h"
@@ -48,7 +48,7 @@ class OneClock : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OneClock, ThePomdpsNoiseFreeStepIsTheWorldsStep) {
   const sim::Scenario s = sparse_scene(GetParam());
-  const auto model = models::make_motion_model(GetParam(), s.crowd.params);
+  const auto model = sim::make_model(GetParam(), s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams params;
   params.pedestrian_noise = 0.0;
@@ -108,7 +108,7 @@ TEST(DrivingPomdp, ThePedestriansDoNotSeeTheActionTheyReactTo) {
   // Under PORCA a pedestrian beside the path reacts to the vehicle's current speed: its next
   // position is the same whichever action the vehicle takes now.
   const sim::Scenario s = sparse_scene("porca");
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});
   planners::DrivingPomdp::State st;
@@ -127,7 +127,7 @@ TEST(DrivingPomdp, MaintainIsNoisyToo) {
   j["vehicle"]["control_noise"] = 0.05;
   j["vehicle"]["start_speed"] = 0.5;
   const auto s = scenario_from(j);
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});
   planners::DrivingPomdp::Scratch scratch;
@@ -182,7 +182,7 @@ TEST(DrivingPomdp, AMemoisedPedestrianMoveIsTheMoveItself) {
   // repeats (hits), states one bit away under a remembered stream value (must miss), tree and
   // rollout steps and all three actions on the same move, and more values than the memo has slots.
   const sim::Scenario s = sparse_scene("pref-vel");
-  const auto model = models::make_motion_model("pref-vel", s.crowd.params);
+  const auto model = sim::make_model("pref-vel", s.crowd.params);
   ASSERT_TRUE(model->agents_independent());
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams params;
@@ -235,7 +235,7 @@ TEST(DrivingPomdp, AScratchResetForAnotherModelForgetsItsMoves) {
   const sim::Scenario s = sparse_scene("pref-vel");
   sim::Scenario t = s;
   for (auto& g : t.goals) g += sim::Vec2(0.0, 3.0);
-  const auto model = models::make_motion_model("pref-vel", s.crowd.params);
+  const auto model = sim::make_model("pref-vel", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp first(s, *model, path, {}), second(t, *model, path, {});
   planners::DrivingPomdp::State st;
@@ -255,7 +255,7 @@ TEST(DrivingPomdp, PedestrianNoiseIsTheStreamsNormalsYThenX) {
   // sigma x (second normal, first normal) of each pedestrian's pair, at the preferred speed
   // sigma = pedestrian_noise. (y first: the order of the draws when they were made in place.)
   const sim::Scenario s = sparse_scene("porca");
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams noisy;
   noisy.pedestrian_noise = 0.1;
@@ -285,7 +285,7 @@ TEST(DrivingPomdp, ACrossingBetweenStepEndsIsACollision) {
   // from it: clear of the footprint at both ends of the step, 2 cm inside it half-way.
   const auto s = scenario_from(corridor_json(json::parse(
       R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})")));
-  const auto model = models::make_motion_model("const-vel", s.crowd.params);
+  const auto model = sim::make_model("const-vel", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams params;
   params.pedestrian_noise = 0.0;
@@ -315,7 +315,7 @@ namespace {
 
 TEST(DrivingPomdp, TheBrakeNearRolloutPolicyBrakesWithinThreeMetres) {
   const auto s = one_standing_scene();
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});  // the default policy
   planners::DrivingPomdp::State st;
@@ -329,7 +329,7 @@ TEST(DrivingPomdp, TheBrakeNearRolloutPolicyBrakesWithinThreeMetres) {
 
 TEST(DrivingPomdp, TheLeafValueKeepsTheSpeedOrResumesFullSpeed) {
   const auto s = one_standing_scene();
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams resume;
   resume.leaf = planners::DrivingPomdpParams::LeafValue::kResume;
@@ -348,7 +348,7 @@ TEST(DrivingPomdp, TheLeafValueKeepsTheSpeedOrResumesFullSpeed) {
 
 TEST(DrivingPomdp, TheStatesPoseFollowsItsArc) {
   const auto s = one_standing_scene();
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {8, 0}, {8, 8}});  // a corner: the heading changes with the arc
   const planners::DrivingPomdp pomdp(s, *model, path, {});
   planners::DrivingPomdp::State st;
@@ -369,7 +369,7 @@ TEST(DrivingPomdp, TheStatesPoseFollowsItsArc) {
 
 TEST(DrivingPomdp, TheStopShortRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
   const auto s = one_standing_scene();
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams params;
   params.rollout_policy = planners::DrivingPomdpParams::RolloutPolicy::kStopShort;
@@ -400,7 +400,7 @@ TEST(DrivingPomdp, TheStopShortRolloutPolicyCreepsUpToWhoeverStandsInTheWay) {
 
 TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
   const sim::Scenario s = sparse_scene("porca");
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams exact;
   exact.rollout_model_range = std::numeric_limits<double>::infinity();
@@ -426,7 +426,7 @@ TEST(DrivingPomdp, RolloutStepsAreTheStepWithAnInfiniteModelRange) {
 
 TEST(DrivingPomdp, AZeroModelRangeMovesOnlyThoseTouchingTheFootprintByTheModel) {
   const sim::Scenario s = sparse_scene("porca");
-  const auto model = models::make_motion_model("porca", s.crowd.params);
+  const auto model = sim::make_model("porca", s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   planners::DrivingPomdpParams exact;
   planners::DrivingPomdpParams zero = exact;
@@ -454,7 +454,7 @@ TEST_P(ReusedSearch, WithItsTablesSearchesAsAFreshOne) {
   // search to the next: entries of earlier searches (the same seed again: every lookup a hit;
   // other seeds and crowd sizes: stale slots) must not change a search.
   const sim::Scenario s = sparse_scene(GetParam());
-  const auto model = models::make_motion_model(GetParam(), s.crowd.params);
+  const auto model = sim::make_model(GetParam(), s.crowd.params);
   const sim::Path path({{0, 0}, {16, 0}});
   const planners::DrivingPomdp pomdp(s, *model, path, {});
   const auto particles = [](std::size_t n) {

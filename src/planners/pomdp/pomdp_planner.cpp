@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "models/model_registry.h"
+#include "sim/model_spec.h"
 #include "sim/input_error.h"
 
 namespace porca::planners {
@@ -106,7 +106,7 @@ sim::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model)
                 },
                 "what an intention predicts in the belief update: pref-vel walks straight to the goal, model uses "
                 "the planner's motion model"),
-      F::choice("motion_model", std::vector<std::string>(models::motion_model_names().begin(), models::motion_model_names().end()), &PomdpConfig::motion_model,
+      F::choice("motion_model", sim::model_names(), &PomdpConfig::motion_model,
                 "the pedestrians' model inside the POMDP"),
   });
 }
@@ -115,8 +115,10 @@ PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
   return make_planner_spec<PomdpConfig>(
       name, std::move(summary), pomdp_fields(name),
       [name](const PomdpConfig& c, const ScenarioContext& context) {
+        // The model inside the POMDP takes the scenario's values for it (crowd.params).
+        const auto& sc = context.scenario();
         return std::make_unique<PomdpPlanner>(name, context.shared_scenario(),
-                                              models::make_motion_model(c.motion_model, context.scenario().crowd.params),
+                                              sim::make_model(c.motion_model, sc.crowd.params, sc.file, "/crowd/params"),
                                               c.despot, c.pomdp, c.belief);
       },
       [](const PomdpConfig& c, const std::string& planner) {

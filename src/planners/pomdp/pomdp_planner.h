@@ -21,7 +21,7 @@ struct PomdpConfig {
   DespotParams despot;
   DrivingPomdpParams pomdp;
   BeliefParams belief;
-  std::string motion_model;  ///< The model inside the POMDP (models/model_registry.h).
+  std::string motion_model;  ///< The model inside the POMDP (sim/model_spec.h).
 };
 
 /// `planner`: "pomdp-porca" or "pomdp-pref-vel" (they differ in the default motion model).

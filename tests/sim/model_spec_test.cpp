@@ -1,16 +1,23 @@
-// What the MotionModel interface promises of every model by name.
+// What the MotionModel interface promises of every registered model, and what the registry
+// (sim/model_spec.h) promises of their parameters.
 #include <bit>
 #include <cstdint>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "models/model_registry.h"
 #include "models/obstacle_set.h"
+#include "models/social_force.h"
+#include "sim/input_error.h"
+#include "sim/json_reader.h"
+#include "sim/model_spec.h"
 
 namespace porca::models {
+using sim::make_model;
+using sim::model_names;
 namespace {
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
@@ -35,7 +42,7 @@ std::vector<Agent> packed_crowd() {
   return agents;
 }
 
-class EveryModel : public ::testing::TestWithParam<std::string_view> {};
+class EveryModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryModel, ClaimsIndependentAgentsOnlyIfEachMovesAsIfAlone) {
   // agents_independent() lets callers reuse an agent's move wherever its state repeats
@@ -43,7 +50,7 @@ TEST_P(EveryModel, ClaimsIndependentAgentsOnlyIfEachMovesAsIfAlone) {
   // model that claims it must give every agent of a crowd, with obstacles, a vehicle, a mask and
   // a workspace in use, the update it gives that agent alone with none of them and another dt.
   // A model that does not claim it must differ here somewhere, which shows the scene can tell.
-  const auto model = make_motion_model(GetParam(), PorcaParams{});
+  const auto model = make_model(std::string(GetParam()));
   ASSERT_NE(model, nullptr);
   const std::vector<Agent> agents = packed_crowd();
   const std::vector<Polygon> polygons = {{Vec2(-3, -1), Vec2(-2.5, -1), Vec2(-2.5, 1), Vec2(-3, 1)}};
@@ -74,12 +81,47 @@ TEST_P(EveryModel, ClaimsIndependentAgentsOnlyIfEachMovesAsIfAlone) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryModel, ::testing::ValuesIn(motion_model_names()),
+INSTANTIATE_TEST_SUITE_P(Registry, EveryModel, ::testing::ValuesIn(model_names()),
                          [](const auto& param_info) {
                            std::string name(param_info.param);
                            for (char& c : name) c = c == '-' ? '_' : c;
                            return name;
                          });
+
+TEST(ModelSpecs, SocialForceParametersComeFromCrowdParams) {
+  const auto model = make_model("social-force", nlohmann::json{{"relaxation_time", 0.25}, {"interaction_cutoff", 3.0}});
+  const auto* sf = dynamic_cast<const SocialForce*>(model.get());
+  ASSERT_NE(sf, nullptr);
+  EXPECT_EQ(sf->params().relaxation_time, 0.25);
+  EXPECT_EQ(sf->params().neighbor_dist, 3.0);
+  EXPECT_EQ(sf->params().interaction_strength, SocialForceParams{}.interaction_strength);  // default
+}
+
+TEST(ModelSpecs, EachModelReadsItsOwnKeysOfOneObject) {
+  // ORCA's key leaves the social force crowd as it is, and the other way round.
+  const nlohmann::json params = {{"time_horizon", 7.0}, {"relaxation_time", 0.25}};
+  const auto sf = make_model("social-force", params);
+  EXPECT_EQ(dynamic_cast<const SocialForce&>(*sf).params().neighbor_dist, SocialForceParams{}.neighbor_dist);
+  EXPECT_NE(make_model("porca", params), nullptr);
+}
+
+TEST(ModelSpecs, BadKeysAndValuesAreInputErrorsNamingThem) {
+  try {
+    make_model("social-force", nlohmann::json{{"relaxation_time", -1.0}}, "s.json", "/crowd/params");
+    ADD_FAILURE() << "accepted a negative relaxation time";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s.json: /crowd/params/relaxation_time: value -1.0 is not allowed; expected a number in (0, 10]");
+  }
+  EXPECT_THROW(make_model("porca", nlohmann::json{{"relaxation_tme", 0.5}}), InputError);  // no model reads it
+  EXPECT_THROW(make_model("walker"), InputError);
+}
+
+TEST(ModelSpecs, ParameterNamesAreOnceInCrowdParams) {
+  std::set<std::string> names;
+  for (const auto& f : sim::crowd_param_specs()) EXPECT_TRUE(names.insert(f.name).second) << f.name;
+  EXPECT_TRUE(names.count("relaxation_time"));
+  EXPECT_TRUE(names.count("patience_min"));
+}
 
 }  // namespace
 }  // namespace porca::models
