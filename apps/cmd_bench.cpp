@@ -17,8 +17,8 @@
 #include "bench/sweep.h"
 #include "planners/registry.h"
 #include "commands.h"
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 
 namespace porca::cli {
 

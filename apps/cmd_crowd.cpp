@@ -16,7 +16,7 @@
 #include "models/preferred_velocity.h"
 #include "sim/crowd_file.h"
 #include "sim/crowd_sim.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::cli {
 

@@ -10,7 +10,7 @@
 
 #include "commands.h"
 #include "rocksample.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::cli {
 

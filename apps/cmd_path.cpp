@@ -8,9 +8,9 @@
 #include "commands.h"
 #include "planners/path/hybrid_astar.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca::cli {
 

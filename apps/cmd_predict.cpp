@@ -11,7 +11,7 @@
 #include "bench/trajectories.h"
 #include "commands.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::cli {
 

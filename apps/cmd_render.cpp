@@ -10,7 +10,7 @@
 #include "bench/replay.h"
 #include "commands.h"
 #include "sim/crowd_file.h"
-#include "sim/json_reader.h"
+#include "core/json_reader.h"
 
 namespace porca::cli {
 

@@ -12,9 +12,9 @@
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
-#include "sim/text_format.h"
-#include "sim/rng.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 #include "sim/scenario_settings.h"
 #include "sim/world.h"
@@ -110,13 +110,13 @@ void list() {
   for (const planners::PlannerSpec* p : planners::planner_specs()) {
     std::cout << "planner   " << p->name << "  " << p->summary << "\n";
     for (const auto& param : p->params) {
-      std::cout << "            --param " << p->name << "." << param.name << "  " << sim::describe_field(param) << "\n";
+      std::cout << "            --param " << p->name << "." << param.name << "  " << core::describe_field(param) << "\n";
     }
   }
   for (const sim::ModelSpec* m : sim::model_specs()) {
     std::cout << "model     " << m->name << "  " << m->summary << "\n";
     for (const auto& param : m->params) {
-      std::cout << "            crowd.params." << param.name << "  " << sim::describe_field(param) << "\n";
+      std::cout << "            crowd.params." << param.name << "  " << core::describe_field(param) << "\n";
     }
   }
 }

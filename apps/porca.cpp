@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "planners/pomdp/despot.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 
 namespace porca::cli {
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""The layering rule (docs/DESIGN.md): apps > bench > planners > sim > models, each layer includes
+"""The layering rule (docs/DESIGN.md): apps > bench > planners > sim > models > core, each layer includes
 only its own headers and those of the layers below. Prints every back edge (FILE:LINE: the
 include) and exits 1 if there is one.
     scripts/check_layers.py [SOURCE_DIR]"""
 import os, re, sys
 
-ORDER = ["models", "sim", "planners", "bench"]
+ORDER = ["core", "models", "sim", "planners", "bench"]
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
 include = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/')
 bad = []

@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(models)
 add_subdirectory(sim)
 add_subdirectory(planners)

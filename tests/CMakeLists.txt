@@ -1,6 +1,10 @@
 include(GoogleTest)
 
 # One test binary per layer, mirroring src/.
+add_executable(core_tests core/stats_test.cpp)
+target_link_libraries(core_tests PRIVATE porca_core GTest::gtest_main porca_flags)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(models_tests
   models/agent_grid_test.cpp
   models/agent_kd_tree_test.cpp
@@ -35,7 +39,7 @@ target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main po
 target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 gtest_discover_tests(planners_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(bench_tests bench/stats_test.cpp bench/predict_test.cpp bench/regression_test.cpp bench/plot_test.cpp
+add_executable(bench_tests bench/summary_test.cpp bench/predict_test.cpp bench/regression_test.cpp bench/plot_test.cpp
   bench/sweep_test.cpp bench/replay_test.cpp bench/import_test.cpp bench/field_docs_test.cpp)
 target_link_libraries(bench_tests PRIVATE porca_bench GTest::gtest_main porca_flags)
 # GCC 12's -Wrestrict false positive on inlined std::string appends (GCC bug 105329).

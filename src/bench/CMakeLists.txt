@@ -1,5 +1,5 @@
 # Many trials: seeds, OpenMP across trials, aggregation, JSON/CSV/JSONL writers.
-add_library(porca_bench STATIC belief_eval.cpp bench.cpp directory_lock.cpp field_docs.cpp mpi_runner.cpp plan.cpp store.cpp render.cpp replay.cpp planner_bench.cpp import.cpp plot.cpp regression.cpp sweep.cpp predict.cpp stats.cpp summary.cpp trajectories.cpp)
+add_library(porca_bench STATIC belief_eval.cpp bench.cpp directory_lock.cpp field_docs.cpp mpi_runner.cpp plan.cpp store.cpp render.cpp replay.cpp planner_bench.cpp import.cpp plot.cpp regression.cpp sweep.cpp predict.cpp summary.cpp trajectories.cpp)
 target_include_directories(porca_bench PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 
 # The replay page (replay_page.html) compiled in as one raw string literal, so that `porca

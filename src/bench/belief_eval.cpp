@@ -8,13 +8,13 @@
 #include <map>
 #include <memory>
 
-#include "bench/stats.h"
+#include "core/stats.h"
 #include "planners/const_speed.h"
 #include "planners/registry.h"
 #include "planners/pomdp/belief.h"
 #include "planners/trial_setup.h"
-#include "sim/input_error.h"
-#include "sim/rng.h"
+#include "core/input_error.h"
+#include "core/rng.h"
 #include "sim/trial.h"
 #include "sim/world.h"
 
@@ -142,9 +142,9 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
         all.p_true.insert(all.p_true.end(), s.p_true.begin(), s.p_true.end());
         all.top1 += s.top1;
       }
-      const MeanInterval m = mean_interval(all.p_true);
+      const core::MeanInterval m = core::mean_interval(all.p_true);
       const auto n = static_cast<long long>(all.p_true.size());
-      const auto w = wilson_interval(all.top1, n);
+      const auto w = core::wilson_interval(all.top1, n);
       row["horizons"].push_back(
           {{"t", c.horizons[h]},
            {"p_true", {{"value", n ? nlohmann::json(m.mean) : nlohmann::json(nullptr)}, {"ci95", m.ci95}, {"n", n}}},

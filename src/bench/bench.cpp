@@ -20,13 +20,13 @@
 #include "bench/plan.h"
 #include "bench/store.h"
 #include "bench/summary.h"
-#include "sim/json_reader.h"
+#include "core/json_reader.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
-#include "sim/rng.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/rng.h"
+#include "core/text_format.h"
 #include "sim/scenario.h"
 #include "sim/scenario_settings.h"
 
@@ -126,7 +126,7 @@ nlohmann::json base_manifest(const BenchPlan& plan, const nlohmann::json& config
   m["threads"] = threads;
   if (ranks > 0) m["mpi_ranks"] = ranks;
   m["host"] = host;
-  m["trial_seed"] = "trial_seed(seed, scenario name, trial) in src/sim/rng.h";
+  m["trial_seed"] = "trial_seed(seed, scenario name, trial) in src/core/rng.h";
   m["status"] = "running";
   m["started"] = static_cast<long long>(std::time(nullptr));
   return m;

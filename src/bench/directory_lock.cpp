@@ -8,7 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::bench {
 

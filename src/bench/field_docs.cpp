@@ -5,7 +5,7 @@
 
 #include "planners/registry.h"
 #include "sim/model_spec.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario_fields.h"
 
 namespace porca::bench {
@@ -27,12 +27,12 @@ std::string read_text(const std::string& path) {
 
 std::vector<std::pair<std::string, std::string>> field_tables() {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [name, specs] : sim::scenario_field_specs()) out.emplace_back(name, sim::markdown_table(specs));
+  for (const auto& [name, specs] : sim::scenario_field_specs()) out.emplace_back(name, core::markdown_table(specs));
   for (const sim::ModelSpec* m : sim::model_specs()) {
-    if (!m->params.empty()) out.emplace_back("model." + m->name, sim::markdown_table(m->params));
+    if (!m->params.empty()) out.emplace_back("model." + m->name, core::markdown_table(m->params));
   }
   for (const planners::PlannerSpec* p : planners::planner_specs()) {
-    out.emplace_back("planner." + p->name, sim::markdown_table(p->params));
+    out.emplace_back("planner." + p->name, core::markdown_table(p->params));
   }
   return out;
 }

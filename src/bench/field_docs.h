@@ -1,4 +1,4 @@
-// The field tables in docs/, made from the parameter tables (sim/field_table.h): a Markdown file
+// The field tables in docs/, made from the parameter tables (core/field_table.h): a Markdown file
 // marks each generated table with
 //
 //   <!-- fields: vehicle -->

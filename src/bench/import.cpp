@@ -8,9 +8,9 @@
 
 #include "bench/trajectories.h"
 #include "models/vehicle_footprint.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca::bench {
 

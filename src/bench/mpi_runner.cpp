@@ -3,7 +3,7 @@
 #include <exception>
 #include <stdexcept>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 #ifdef PORCA_WITH_MPI
 #include <mpi.h>

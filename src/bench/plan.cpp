@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "planners/registry.h"
-#include "sim/input_error.h"
-#include "sim/rng.h"
+#include "core/input_error.h"
+#include "core/rng.h"
 #include "sim/scenario_settings.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca::bench {
 
@@ -64,8 +64,8 @@ double matched_value_in_range(const std::string& planner, const planners::Matche
                               const sim::Scenario& scenario, std::optional<double> mean) {
   for (const auto& f : planners::planner_spec(planner).params) {
     if (f.name != m.param) continue;
-    const sim::Resolve resolve = planners::resolver(scenario);
-    const auto value = [&](const sim::Bound& b) { return b.field.empty() ? b.value : resolve(b.field); };
+    const core::Resolve resolve = planners::resolver(scenario);
+    const auto value = [&](const core::Bound& b) { return b.field.empty() ? b.value : resolve(b.field); };
     if (!mean) return f.default_from.empty() ? std::stod(f.default_text) : resolve(f.default_from);
     return std::clamp(*mean, value(f.range.lo), value(f.range.hi));
   }

@@ -9,9 +9,9 @@
 
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
-#include "sim/input_error.h"
-#include "sim/rng.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/rng.h"
+#include "core/text_format.h"
 #include "sim/trial.h"
 
 namespace porca::bench {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::bench {
 

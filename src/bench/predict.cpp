@@ -7,11 +7,11 @@
 #include <cmath>
 #include <memory>
 
-#include "bench/stats.h"
+#include "core/stats.h"
 #include "models/preferred_velocity.h"
 #include "models/vehicle_footprint.h"
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca::bench {
 
@@ -156,7 +156,7 @@ nlohmann::json summarize_windows(const std::vector<std::vector<Outcome>>& outcom
       ade += outcome[m][wi].ade;
       fde += outcome[m][wi].fde;
     }
-    const auto ci = wilson_interval(ok, n);
+    const auto ci = core::wilson_interval(ok, n);
     out[params.models[m]] = {
         {"windows", n},
         {"success_rate", n ? nlohmann::json(static_cast<double>(ok) / static_cast<double>(n)) : nlohmann::json(nullptr)},

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <set>
 
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca::bench {
 

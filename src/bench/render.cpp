@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::bench {
 

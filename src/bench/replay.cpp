@@ -6,7 +6,7 @@
 #include <set>
 #include <string_view>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::bench {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::bench {
 

@@ -4,15 +4,15 @@
 #include <cmath>
 #include <map>
 
-#include "bench/stats.h"
-#include "sim/text_format.h"
+#include "core/stats.h"
+#include "core/text_format.h"
 
 namespace porca::bench {
 
 namespace {
 
 nlohmann::json rate(long long k, long long n) {
-  const auto ci = wilson_interval(k, n);
+  const auto ci = core::wilson_interval(k, n);
   return {{"value", n > 0 ? nlohmann::json(static_cast<double>(k) / static_cast<double>(n)) : nlohmann::json(nullptr)},
           {"ci95", {ci[0], ci[1]}},
           {"count", k},
@@ -20,7 +20,7 @@ nlohmann::json rate(long long k, long long n) {
 }
 
 nlohmann::json mean(const std::vector<double>& v) {
-  const auto m = mean_interval(v);
+  const auto m = core::mean_interval(v);
   if (m.n == 0) return {{"value", nullptr}, {"ci95", {nullptr, nullptr}}, {"n", 0}};
   return {{"value", m.mean}, {"ci95", {m.ci95[0], m.ci95[1]}}, {"n", m.n}};
 }

@@ -13,7 +13,7 @@
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario_settings.h"
 
 namespace porca::bench {

@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca::bench {
 

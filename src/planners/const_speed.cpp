@@ -2,10 +2,10 @@
 
 namespace porca::planners {
 
-const sim::FieldTable<ConstSpeedParams>& const_speed_fields() {
-  using F = sim::Fields<ConstSpeedParams>;
-  static const sim::FieldTable<ConstSpeedParams> table(ConstSpeedParams{}, {
-      F::number("speed", "m/s", sim::above(0.0, "vehicle.max_speed"), &ConstSpeedParams::speed,
+const core::FieldTable<ConstSpeedParams>& const_speed_fields() {
+  using F = core::Fields<ConstSpeedParams>;
+  static const core::FieldTable<ConstSpeedParams> table(ConstSpeedParams{}, {
+      F::number("speed", "m/s", core::above(0.0, "vehicle.max_speed"), &ConstSpeedParams::speed,
                 "the one speed it drives (the benchmark sets POMDP-PORCA's average speed, as the paper does)")
           .default_from("vehicle.default_speed"),
   });

@@ -12,7 +12,7 @@ struct ConstSpeedParams {
   double speed = 0.0;  ///< m/s: the table's default is the scenario's vehicle.default_speed.
 };
 
-const sim::FieldTable<ConstSpeedParams>& const_speed_fields();
+const core::FieldTable<ConstSpeedParams>& const_speed_fields();
 const PlannerSpec& const_speed_spec();
 
 class ConstSpeed final : public sim::Planner {

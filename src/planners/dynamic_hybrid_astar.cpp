@@ -9,7 +9,7 @@
 #include <unordered_set>
 
 #include "models/vehicle_footprint.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/vehicle.h"
 
 namespace porca::planners {
@@ -185,11 +185,11 @@ sim::Command DynamicHybridAStar::decide(const sim::Observation& obs, Rng&) {
   return cmd;
 }
 
-const sim::FieldTable<DynamicHybridAStarParams>& dynamic_hybrid_astar_fields() {
-  using F = sim::Fields<DynamicHybridAStarParams>;
-  using sim::above;
-  using sim::in;
-  static const sim::FieldTable<DynamicHybridAStarParams> table(DynamicHybridAStarParams{}, {
+const core::FieldTable<DynamicHybridAStarParams>& dynamic_hybrid_astar_fields() {
+  using F = core::Fields<DynamicHybridAStarParams>;
+  using core::above;
+  using core::in;
+  static const core::FieldTable<DynamicHybridAStarParams> table(DynamicHybridAStarParams{}, {
       F::number("horizon", "s", above(0.0, 20.0), &DynamicHybridAStarParams::horizon, "how far ahead each plan looks"),
       F::integer("steering_samples", in(1.0, 9.0), &DynamicHybridAStarParams::steering_samples,
                  "steering angles per expansion, odd (straight ahead is one)"),

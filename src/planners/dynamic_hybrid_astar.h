@@ -35,7 +35,7 @@ struct DynamicHybridAStarParams {
   double range = 15.0;               ///< m: pedestrians farther than this are ignored.
 };
 
-const sim::FieldTable<DynamicHybridAStarParams>& dynamic_hybrid_astar_fields();
+const core::FieldTable<DynamicHybridAStarParams>& dynamic_hybrid_astar_fields();
 const PlannerSpec& dynamic_hybrid_astar_spec();
 
 class DynamicHybridAStar final : public sim::Planner {

@@ -1,6 +1,6 @@
 #include "planners/planner_params.h"
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::planners {
 

@@ -1,5 +1,5 @@
 // What a planner declares about itself, in its own file: its name, one line of meaning, its
-// parameter table (sim/field_table.h: units, ranges, cross-field rules) and how to build it. The
+// parameter table (core/field_table.h: units, ranges, cross-field rules) and how to build it. The
 // registry (registry.h) is a plain list of these; the CLI, the benchmark and the docs read
 // nothing else, so a new planner is one file and one list entry (CONTRIBUTING.md).
 //
@@ -18,7 +18,7 @@
 
 #include "planners/planner_params.h"
 #include "planners/trial_setup.h"
-#include "sim/field_table.h"
+#include "core/field_table.h"
 #include "sim/planner_interface.h"
 #include "sim/scenario.h"
 #include "sim/trial.h"
@@ -48,26 +48,26 @@ struct MatchedParameter {
 struct PlannerSpec {
   std::string name;     ///< As the CLI spells it: lower case, words joined by '-'.
   std::string summary;  ///< One line for `porca list` and docs/PLANNERS.md.
-  std::vector<sim::FieldSpec> params;
+  std::vector<core::FieldSpec> params;
   /// Reads this planner's values of `params` for `context`'s scenario. Throws InputError.
   std::function<ConfiguredPlanner(const PlannerParams& params, const ScenarioContext& context)> configure;
   std::optional<MatchedParameter> matched;
 };
 
 /// Resolves the scenario fields that planner tables name (sim::scenario_value on `scenario`).
-sim::Resolve resolver(const sim::Scenario& scenario);
+core::Resolve resolver(const sim::Scenario& scenario);
 
 /// `planner`'s values in `params` as one flag object for the table reader: each value as the
 /// JSON its field's kind reads (a number, a word, true/false), or as the text it was when it is
 /// not one, so that the reader's message names it.
-JsonValue param_object(const std::vector<sim::FieldSpec>& fields, const std::string& planner,
+JsonValue param_object(const std::vector<core::FieldSpec>& fields, const std::string& planner,
                             const PlannerParams& params, nlohmann::json& storage);
 
 /// Reads `planner`'s parameters from `params` through `table` (defaults, ranges, rules).
 /// Throws InputError "--param PLANNER.NAME=VALUE: expected ...".
 template <class P>
-P read_planner_params(const sim::FieldTable<P>& table, const std::string& planner, const PlannerParams& params,
-                      const sim::Resolve& scenario) {
+P read_planner_params(const core::FieldTable<P>& table, const std::string& planner, const PlannerParams& params,
+                      const core::Resolve& scenario) {
   nlohmann::json storage;
   JsonValue object = param_object(table.specs(), planner, params, storage);
   P out = table.defaults();
@@ -78,7 +78,7 @@ P read_planner_params(const sim::FieldTable<P>& table, const std::string& planne
 /// The spec of a planner whose parameters are the struct P of `table`: `make` builds one for a
 /// trial; `check` (optional) adds rules the table cannot say, throwing InputError.
 template <class P>
-PlannerSpec make_planner_spec(std::string name, std::string summary, const sim::FieldTable<P>& table,
+PlannerSpec make_planner_spec(std::string name, std::string summary, const core::FieldTable<P>& table,
                               std::function<std::unique_ptr<sim::Planner>(const P&, const ScenarioContext&)> make,
                               std::function<void(const P&, const std::string& name)> check = {}) {
   PlannerSpec s;

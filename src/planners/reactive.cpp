@@ -36,11 +36,11 @@ double nearest_ahead_distance(const sim::Observation& obs, const sim::VehicleSpe
   return best;
 }
 
-const sim::FieldTable<ReactiveParams>& reactive_fields() {
-  using F = sim::Fields<ReactiveParams>;
-  using sim::above;
-  using sim::in;
-  static const sim::FieldTable<ReactiveParams> table(ReactiveParams{}, {
+const core::FieldTable<ReactiveParams>& reactive_fields() {
+  using F = core::Fields<ReactiveParams>;
+  using core::above;
+  using core::in;
+  static const core::FieldTable<ReactiveParams> table(ReactiveParams{}, {
       F::number("d_near", "m", above(0.0, 50.0), &ReactiveParams::d_near,
                 "brake when the nearest pedestrian ahead in the corridor is closer (the paper gives none)"),
       F::number("d_far", "m", in("d_near", 50.0), &ReactiveParams::d_far, "speed up when they are farther"),

@@ -24,7 +24,7 @@ struct ReactiveParams {
 double nearest_ahead_distance(const sim::Observation& obs, const sim::VehicleSpec& vehicle,
                               const ReactiveParams& params);
 
-const sim::FieldTable<ReactiveParams>& reactive_fields();
+const core::FieldTable<ReactiveParams>& reactive_fields();
 const PlannerSpec& reactive_spec();
 
 class Reactive final : public sim::Planner {

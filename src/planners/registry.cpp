@@ -7,7 +7,7 @@
 #include "planners/dynamic_hybrid_astar.h"
 #include "planners/pomdp/pomdp_planner.h"
 #include "planners/reactive.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::planners {
 
@@ -67,7 +67,7 @@ void validate_params(const PlannerParams& params) {
                        "' (planners: " + joined_names() + ")");
     }
     const bool known = std::any_of(spec->params.begin(), spec->params.end(),
-                                   [&](const sim::FieldSpec& p) { return p.name == name; });
+                                   [&](const core::FieldSpec& p) { return p.name == name; });
     if (!known) {
       std::string names;
       for (const auto& p : spec->params) names += (names.empty() ? "" : ", ") + p.name;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "planners/registry.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::planners {
 

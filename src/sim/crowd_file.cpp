@@ -1,6 +1,6 @@
 #include "sim/crowd_file.h"
 
-#include "sim/json_reader.h"
+#include "core/json_reader.h"
 
 #include <algorithm>
 #include <array>
@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca {
 

@@ -1,7 +1,7 @@
 #include "sim/crowd_sim.h"
 
 #include "models/preferred_velocity.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca {
 

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/motion_model.h"
-#include "sim/field_table.h"
+#include "core/field_table.h"
 
 namespace porca::sim {
 
@@ -28,7 +28,7 @@ using ModelFactory = std::function<std::unique_ptr<models::MotionModel>()>;
 struct ModelSpec {
   std::string name;     ///< As scenario files and the CLI spell it.
   std::string summary;  ///< One line for `porca list` and docs/MODELS.md.
-  std::vector<FieldSpec> params;
+  std::vector<core::FieldSpec> params;
   /// Reads this model's keys of `params` (a crowd.params object), leaving the others for the
   /// other models; throws InputError naming the file, the key, the value and its range.
   std::function<ModelFactory(JsonValue& params)> configure;
@@ -36,7 +36,7 @@ struct ModelSpec {
 
 /// The spec of a model whose parameters are the struct P of `table`.
 template <class P>
-ModelSpec make_model_spec(std::string name, std::string summary, const FieldTable<P>& table,
+ModelSpec make_model_spec(std::string name, std::string summary, const core::FieldTable<P>& table,
                           std::function<std::unique_ptr<models::MotionModel>(const P&)> make) {
   ModelSpec s;
   s.name = std::move(name);
@@ -60,7 +60,7 @@ const ModelSpec& model_spec(const std::string& name, const std::string& where = 
 void add_model(const ModelSpec& spec);
 
 /// Every parameter any model reads, each once (crowd.params' schema and docs).
-std::vector<FieldSpec> crowd_param_specs();
+std::vector<core::FieldSpec> crowd_param_specs();
 /// Checks a crowd.params object: every model's keys read and checked, unknown keys refused.
 void check_crowd_params(JsonValue& params);
 

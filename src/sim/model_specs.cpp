@@ -6,10 +6,18 @@
 #include "models/porca.h"
 #include "models/simple_models.h"
 #include "models/social_force.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/model_spec.h"
 
 namespace porca::sim {
+
+using core::above;
+using core::FieldSpec;
+using core::FieldTable;
+using core::Fields;
+using core::in;
+using core::markdown_table;
+using core::object_schema;
 
 namespace {
 

@@ -16,7 +16,7 @@
 
 #include "models/agent.h"
 #include "sim/path.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 
 namespace porca::sim {

@@ -7,10 +7,10 @@
 #include <limits>
 
 #include "models/vehicle_footprint.h"
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 #include "sim/scenario_fields.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 #ifndef PORCA_SOURCE_DIR
 #define PORCA_SOURCE_DIR "."

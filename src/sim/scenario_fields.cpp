@@ -7,10 +7,18 @@
 #include <stdexcept>
 
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca::sim {
+
+using core::above;
+using core::FieldSpec;
+using core::FieldTable;
+using core::Fields;
+using core::in;
+using core::markdown_table;
+using core::object_schema;
 
 namespace {
 

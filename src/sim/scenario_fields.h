@@ -8,18 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/field_table.h"
+#include "core/field_table.h"
 #include "sim/scenario.h"
 
 namespace porca::sim {
 
 /// The top level; its readers read the nested objects with the tables below. `read` fills a
 /// Scenario whose `file` and `name` are set (the name is the fallback for a file without one).
-const FieldTable<Scenario>& scenario_fields();
+const core::FieldTable<Scenario>& scenario_fields();
 
 /// The nested objects' tables, by the JSON path docs use for them ("vehicle", "crowd.params",
 /// "crowd.pedestrians[]", ...), in the order of the file format.
-std::vector<std::pair<std::string, std::vector<FieldSpec>>> scenario_field_specs();
+std::vector<std::pair<std::string, std::vector<core::FieldSpec>>> scenario_field_specs();
 
 /// A numeric field of a read scenario by its dotted name ("vehicle.max_speed", "simulation.planner_period"):
 /// what planner tables' bounds and defaults name. Throws std::logic_error for an unknown name.

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 
 namespace porca::sim {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
 

@@ -6,7 +6,7 @@
 #include "models/swept_contact.h"
 #include "sim/path.h"
 #include "sim/planner_interface.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 
 namespace porca::sim {

@@ -9,7 +9,7 @@
 
 #include "models/preferred_velocity.h"
 #include "models/vehicle_footprint.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/recorded_track.h"
 
 namespace porca::sim {

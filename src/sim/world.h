@@ -27,7 +27,7 @@
 
 #include "models/agent.h"
 #include "models/motion_model.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 #include "sim/vehicle.h"
 

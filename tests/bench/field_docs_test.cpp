@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/field_docs.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario.h"
 #include "sim/scenario_fields.h"
 #include "json_schema_check.h"

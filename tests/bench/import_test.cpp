@@ -16,7 +16,7 @@
 #include "bench/render.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/recorded_track.h"
 #include "sim/scenario.h"
 #include "sim/world.h"

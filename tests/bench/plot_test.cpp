@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::testing {
 namespace {

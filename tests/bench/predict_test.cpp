@@ -9,7 +9,7 @@
 
 #include "bench/predict.h"
 #include "bench/trajectories.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::testing {
 namespace {

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca::testing {
 namespace {

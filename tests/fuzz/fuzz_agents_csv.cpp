@@ -3,7 +3,7 @@
 #include "models/porca.h"
 #include "models/motion_model.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace porca;

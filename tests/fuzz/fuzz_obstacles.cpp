@@ -2,7 +2,7 @@
 #include "fuzz_util.h"
 #include "models/obstacle_set.h"
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace porca;

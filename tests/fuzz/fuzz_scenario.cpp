@@ -1,10 +1,10 @@
 // The scenario reader, and then what `porca run` does with what it accepts: the crowd drawn and
 // a few world steps (Box2D asserts on what validation lets through were a crash family).
 #include "fuzz_util.h"
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 #include "sim/path.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 

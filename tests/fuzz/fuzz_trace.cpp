@@ -2,8 +2,8 @@
 #include "bench/render.h"
 #include "bench/replay.h"
 #include "fuzz_util.h"
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace porca;

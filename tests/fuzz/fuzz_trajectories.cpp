@@ -6,7 +6,7 @@
 #include "bench/predict.h"
 #include "bench/trajectories.h"
 #include "fuzz_util.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace porca;

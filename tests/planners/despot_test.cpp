@@ -12,7 +12,7 @@
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/driving_pomdp.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim_test_util.h"
 
 namespace porca::testing {

@@ -6,8 +6,8 @@
 
 #include "planners/path/dubins.h"
 #include "planners/path/hybrid_astar.h"
-#include "sim/input_error.h"
-#include "sim/rng.h"
+#include "core/input_error.h"
+#include "core/rng.h"
 #include "sim_test_util.h"
 
 namespace porca::testing {

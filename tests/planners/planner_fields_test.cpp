@@ -12,9 +12,9 @@
 #include "planners/reactive.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca::testing {
 namespace {
@@ -28,8 +28,8 @@ sim::Scenario corridor() {
                              "corridor.json", "corridor");
 }
 
-bool numeric(const sim::FieldSpec& f) {
-  return f.kind == sim::FieldKind::kNumber || f.kind == sim::FieldKind::kInteger;
+bool numeric(const core::FieldSpec& f) {
+  return f.kind == core::FieldKind::kNumber || f.kind == core::FieldKind::kInteger;
 }
 
 std::string error_of(const planners::ScenarioContext& context, const std::string& planner, const std::string& item) {

@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario_fields.h"
-#include "sim/text_format.h"
+#include "core/text_format.h"
 #include "sim_test_util.h"
 
 namespace porca::testing {
@@ -18,8 +18,8 @@ namespace {
 
 using nlohmann::json;
 
-bool numeric(const sim::FieldSpec& f) {
-  return f.kind == sim::FieldKind::kNumber || f.kind == sim::FieldKind::kInteger;
+bool numeric(const core::FieldSpec& f) {
+  return f.kind == core::FieldKind::kNumber || f.kind == core::FieldKind::kInteger;
 }
 
 TEST(FieldTable, EveryDefaultLiesInItsRangeAndEveryBoundNamesAnEarlierField) {
@@ -27,13 +27,13 @@ TEST(FieldTable, EveryDefaultLiesInItsRangeAndEveryBoundNamesAnEarlierField) {
     std::set<std::string> before;
     for (const auto& f : specs) {
       SCOPED_TRACE(table + "." + f.name);
-      EXPECT_FALSE(f.meaning.empty() && f.kind == sim::FieldKind::kValue) << "a structured field says what it is";
+      EXPECT_FALSE(f.meaning.empty() && f.kind == core::FieldKind::kValue) << "a structured field says what it is";
       for (const auto* b : {&f.range.lo, &f.range.hi}) {
         if (!b->field.empty()) {
           EXPECT_TRUE(before.count(b->field)) << "names '" << b->field << "'";
         }
       }
-      if (f.kind == sim::FieldKind::kInteger) {
+      if (f.kind == core::FieldKind::kInteger) {
         EXPECT_TRUE(std::isfinite(f.range.lo.value) && std::isfinite(f.range.hi.value));
       }
       if (numeric(f) && !f.required && f.default_from.empty()) {
@@ -46,7 +46,7 @@ TEST(FieldTable, EveryDefaultLiesInItsRangeAndEveryBoundNamesAnEarlierField) {
           EXPECT_LE(*x, f.range.hi.value);
         }
       }
-      if (f.kind == sim::FieldKind::kChoice) {
+      if (f.kind == core::FieldKind::kChoice) {
         EXPECT_NE(std::find(f.choices.begin(), f.choices.end(), f.default_text), f.choices.end());
       }
       before.insert(f.name);
@@ -87,7 +87,7 @@ TEST(FieldTable, EveryNumericFieldRejectsValuesBeyondItsRangeAtItsPath) {
       std::vector<double> bad;
       if (f.range.hi.field.empty()) bad.push_back(f.range.hi.value * 2 + 1);
       if (f.range.lo.field.empty()) bad.push_back(f.range.lo_open ? f.range.lo.value : f.range.lo.value - 1);
-      if (f.kind == sim::FieldKind::kInteger) bad.push_back(f.range.lo.value + 0.5);
+      if (f.kind == core::FieldKind::kInteger) bad.push_back(f.range.lo.value + 0.5);
       for (const double x : bad) {
         json j = base;
         object_at(j, table)[f.name] = x;

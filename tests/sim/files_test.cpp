@@ -9,8 +9,8 @@
 #include <unistd.h>
 
 #include "sim/crowd_file.h"
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 
 namespace porca::testing {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "models/obstacle_set.h"
 #include "models/social_force.h"
-#include "sim/input_error.h"
-#include "sim/json_reader.h"
+#include "core/input_error.h"
+#include "core/json_reader.h"
 #include "sim/model_spec.h"
 
 namespace porca::models {

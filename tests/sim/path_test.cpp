@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 namespace porca::testing {
 namespace {

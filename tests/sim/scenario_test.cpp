@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 #include "sim_test_util.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "sim/input_error.h"
+#include "core/input_error.h"
 #include "sim/scenario.h"
 #include "sim/trial.h"
 #include "sim/world.h"

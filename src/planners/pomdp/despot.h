@@ -48,7 +48,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sim/rng.h"
+#include "core/rng.h"
 
 namespace porca::planners {
 

@@ -3,14 +3,14 @@
 #include <algorithm>
 
 #include "sim/model_spec.h"
-#include "sim/input_error.h"
+#include "core/input_error.h"
 
 namespace porca::planners {
 
 namespace {
 
-using sim::above;
-using sim::in;
+using core::above;
+using core::in;
 
 /// The driving planners' search at the paper's K = 100 scenarios, with a fixed 100 trials per
 /// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
@@ -37,9 +37,9 @@ PomdpConfig pomdp_defaults(std::string motion_model) {
   return c;
 }
 
-sim::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model) {
-  using F = sim::Fields<PomdpConfig>;
-  return sim::FieldTable<PomdpConfig>(pomdp_defaults(default_model), {
+core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model) {
+  using F = core::Fields<PomdpConfig>;
+  return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), {
       F::integer("scenarios", in(1.0, 100000.0), [](auto& c) -> auto& { return c.despot.scenarios; },
                  "K: sampled scenarios (particles) per search; the paper's is 100"),
       F::integer("trials", in(0.0, 1e7), [](auto& c) -> auto& { return c.despot.max_trials; },
@@ -130,9 +130,9 @@ PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
 
 }  // namespace
 
-const sim::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner) {
-  static const sim::FieldTable<PomdpConfig> porca = make_pomdp_fields("porca");
-  static const sim::FieldTable<PomdpConfig> pref_vel = make_pomdp_fields("pref-vel");
+const core::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner) {
+  static const core::FieldTable<PomdpConfig> porca = make_pomdp_fields("porca");
+  static const core::FieldTable<PomdpConfig> pref_vel = make_pomdp_fields("pref-vel");
   return planner == "pomdp-porca" ? porca : pref_vel;
 }
 

@@ -25,7 +25,7 @@ struct PomdpConfig {
 };
 
 /// `planner`: "pomdp-porca" or "pomdp-pref-vel" (they differ in the default motion model).
-const sim::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner);
+const core::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner);
 const PlannerSpec& pomdp_porca_spec();
 const PlannerSpec& pomdp_pref_vel_spec();
 

@@ -17,7 +17,7 @@
 #include <span>
 #include <vector>
 
-#include "sim/rng.h"
+#include "core/rng.h"
 
 namespace porca::planners {
 

@@ -1,8 +1,8 @@
-#include "bench/stats.h"
+#include "core/stats.h"
 
 #include <cmath>
 
-namespace porca::bench {
+namespace porca::core {
 
 std::array<double, 2> wilson_interval(long long k, long long n, double z) {
   if (n <= 0) return {0.0, 1.0};
@@ -47,4 +47,4 @@ MeanInterval mean_interval(const std::vector<double>& values) {
   return m;
 }
 
-}  // namespace porca::bench
+}  // namespace porca::core

@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-namespace porca::bench {
+namespace porca::core {
 
 /// Wilson score interval for k successes in n trials at 95% (z = 1.959964); [0, 1] for n = 0.
 std::array<double, 2> wilson_interval(long long k, long long n, double z = 1.959963984540054);
@@ -21,4 +21,4 @@ struct MeanInterval {
 /// Mean with a t interval; n = 0 gives zeros, n = 1 a zero-width interval.
 MeanInterval mean_interval(const std::vector<double>& values);
 
-}  // namespace porca::bench
+}  // namespace porca::core

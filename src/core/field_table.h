@@ -30,9 +30,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/json_reader.h"
+#include "core/json_reader.h"
 
-namespace porca::sim {
+namespace porca::core {
 
 /// One end of a range: a number, or the value of another field (by name) when it is read.
 struct Bound {
@@ -327,4 +327,4 @@ std::string describe_field(const FieldSpec& spec);
 /// A Markdown table of the fields: key, unit, range, default, meaning.
 std::string markdown_table(const std::vector<FieldSpec>& fields);
 
-}  // namespace porca::sim
+}  // namespace porca::core

@@ -1,11 +1,11 @@
-#include "sim/json_reader.h"
+#include "core/json_reader.h"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "sim/input_error.h"
-#include "sim/text_format.h"
+#include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca {
 
@@ -205,7 +205,7 @@ std::string JsonValue::one_of(const std::vector<std::string>& choices) const {
   fail("one of " + allowed);
 }
 
-models::Vec2 JsonValue::point() const {
+Eigen::Vector2d JsonValue::point() const {
   if (!value_->is_array() || value_->size() != 2 || !(*value_)[0].is_number() ||
       !(*value_)[1].is_number()) {
     fail("a point [x, y] of two numbers (m)");

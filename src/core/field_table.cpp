@@ -1,11 +1,11 @@
-#include "sim/field_table.h"
+#include "core/field_table.h"
 
 #include <cmath>
 #include <limits>
 
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
-namespace porca::sim {
+namespace porca::core {
 
 namespace {
 
@@ -156,4 +156,4 @@ std::string markdown_table(const std::vector<FieldSpec>& fields) {
   return out;
 }
 
-}  // namespace porca::sim
+}  // namespace porca::core

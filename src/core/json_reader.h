@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "models/geometry.h"
+#include <Eigen/Core>
 
 namespace porca {
 
@@ -68,7 +68,7 @@ class JsonValue {
   bool boolean() const;
   std::string string() const;
   std::string one_of(const std::vector<std::string>& choices) const;
-  models::Vec2 point() const;  ///< [x, y], each coordinate in [-kMaxCoordinate, kMaxCoordinate].
+  Eigen::Vector2d point() const;  ///< [x, y], each coordinate in [-kMaxCoordinate, kMaxCoordinate].
 
   // Object fields with defaults.
   double number_or(const std::string& key, double fallback, double lo, double hi);

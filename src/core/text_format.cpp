@@ -1,4 +1,4 @@
-#include "sim/text_format.h"
+#include "core/text_format.h"
 
 #include <charconv>
 #include <cmath>
