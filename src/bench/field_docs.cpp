@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "planners/registry.h"
+#include "sim/metric_spec.h"
 #include "sim/model_spec.h"
 #include "core/input_error.h"
 #include "sim/scenario_fields.h"
@@ -28,6 +29,7 @@ std::string read_text(const std::string& path) {
 std::vector<std::pair<std::string, std::string>> field_tables() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [name, specs] : sim::scenario_field_specs()) out.emplace_back(name, core::markdown_table(specs));
+  out.emplace_back("metrics", sim::metrics_markdown());
   for (const sim::ModelSpec* m : sim::model_specs()) {
     if (!m->params.empty()) out.emplace_back("model." + m->name, core::markdown_table(m->params));
   }
@@ -68,7 +70,7 @@ std::string refresh_field_tables(const std::string& text, const std::string& fil
 
 std::vector<std::pair<std::string, std::string>> generated_docs(const std::string& source_dir) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const char* doc : {"docs/SCENARIOS.md", "docs/PLANNERS.md", "docs/MODELS.md"}) {
+  for (const char* doc : {"docs/SCENARIOS.md", "docs/PLANNERS.md", "docs/MODELS.md", "docs/METRICS.md"}) {
     const std::string path = source_dir + "/" + doc;
     out.emplace_back(doc, refresh_field_tables(read_text(path), path));
   }

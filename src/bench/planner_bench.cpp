@@ -10,6 +10,7 @@
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "core/input_error.h"
+#include "core/stats.h"
 #include "core/rng.h"
 #include "core/text_format.h"
 #include "sim/trial.h"
@@ -38,13 +39,6 @@ class Recorder final : public sim::Planner {
  private:
   std::unique_ptr<sim::Planner> drive_;
 };
-
-double nearest_rank(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
-}
 
 }  // namespace
 
@@ -109,7 +103,7 @@ double reference_workload_ms() {
     if (sink == 42.0) times.push_back(0.0);  // keeps the work observable
     times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
-  return nearest_rank(times, 0.5);
+  return core::nearest_rank(times, 0.5);
 }
 
 nlohmann::json bench_planner(const PlannerBenchConfig& c) {
@@ -155,7 +149,7 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   double sum = 0.0;
   for (const double x : ms) sum += x;
   const double reference = reference_workload_ms();
-  const double median = nearest_rank(ms, 0.5);
+  const double median = core::nearest_rank(ms, 0.5);
   nlohmann::json out;
   out["scenario"] = scenario.name;
   out["planner"] = c.planner;
@@ -163,8 +157,8 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   out["seeds"] = c.seeds;
   out["params"] = params.values();
   out["decisions"] = ms.size();
-  out["ms"] = {{"median", median}, {"p95", nearest_rank(ms, 0.95)}, {"p99", nearest_rank(ms, 0.99)},
-               {"max", nearest_rank(ms, 1.0)}, {"mean", ms.empty() ? 0.0 : sum / static_cast<double>(ms.size())}};
+  out["ms"] = {{"median", median}, {"p95", core::nearest_rank(ms, 0.95)}, {"p99", core::nearest_rank(ms, 0.99)},
+               {"max", core::nearest_rank(ms, 1.0)}, {"mean", ms.empty() ? 0.0 : sum / static_cast<double>(ms.size())}};
   const double count = ms.empty() ? 1.0 : static_cast<double>(ms.size());
   // The planner's own statistics, each as NAME_per_decision (trials, nodes, ... for DESPOT).
   for (const auto& [name, mean] : stat_sums.means(count)) out[name + "_per_decision"] = mean;

@@ -9,6 +9,7 @@
 
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
+#include "sim/metric_spec.h"
 
 namespace porca::bench {
 
@@ -16,11 +17,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::pair<std::string, std::string>> kMetrics = {
-    {"success_rate", "Success rate"},
-    {"collision_rate", "Collision rate (successful trials)"},
-    {"travel_time_s", "Travel time, s (successful trials)"},
-    {"accel_decel", "ACCELERATE + DECELERATE actions (successful trials)"}};
+/// The metrics with a plot title (sim/metric_spec.h), key and title, that `rows` hold: those of
+/// Table II's always (a summary without them is not one), any other when the first row has it.
+std::vector<std::pair<std::string, std::string>> plotted(const nlohmann::json& rows) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const sim::MetricSpec* m : sim::metric_specs()) {
+    if (m->plot_title.empty()) continue;
+    if (m->table2 || (!rows.empty() && rows[0].is_object() && rows[0].contains(m->name))) {
+      out.emplace_back(m->name, m->plot_title);
+    }
+  }
+  return out;
+}
 const char* kColors[] = {"#7f7f7f", "#ff7f0e", "#9467bd", "#2ca02c", "#d62728", "#1f77b4"};
 
 /// A metric of one row: value and interval, each possibly missing (no qualifying trial).
@@ -131,12 +139,12 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
     if (!rows[i].is_object()) throw InputError(where + ": expected an object");
     add_unique(planners, text_of(rows[i], "planner", where));
     add_unique(scen, text_of(rows[i], "scenario", where));
-    for (const auto& [key, title] : kMetrics) (void)metric(rows[i], key, where);
+    for (const auto& [key, title] : plotted(rows)) (void)metric(rows[i], key, where);
   }
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir + ": cannot create the directory (" + ec.message() + ")");
-  for (const auto& [key, title] : kMetrics) {
+  for (const auto& [key, title] : plotted(rows)) {
     Canvas c;
     double data_max = 0.0;
     for (const auto& r : rows) {
@@ -193,7 +201,7 @@ void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir) {
   for (const auto& r : sweep.at("rows")) add_unique(planners, r.at("planner").get<std::string>());
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  for (const auto& [key, title] : kMetrics) {
+  for (const auto& [key, title] : plotted(sweep["rows"])) {
     Canvas c;
     double data_max = 0.0;
     for (const auto& r : sweep["rows"]) {

@@ -25,14 +25,46 @@ nlohmann::json mean(const std::vector<double>& v) {
   return {{"value", m.mean}, {"ci95", {m.ci95[0], m.ci95[1]}}, {"n", m.n}};
 }
 
-double pct(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+/// The row's value of one metric from its counted trials' values (metric_spec.h, Aggregate).
+nlohmann::json aggregate(sim::Aggregate how, const std::vector<double>& v) {
+  using A = sim::Aggregate;
+  switch (how) {
+    case A::kRate: {
+      const auto k = std::count_if(v.begin(), v.end(), [](double x) { return x != 0.0; });
+      return rate(static_cast<long long>(k), static_cast<long long>(v.size()));
+    }
+    case A::kMean: return mean(v);
+    case A::kCount: {
+      long long sum = 0;
+      for (const double x : v) sum += static_cast<long long>(x);
+      return sum;
+    }
+    case A::kAverage: return v.empty() ? nlohmann::json(nullptr) : nlohmann::json(core::mean_interval(v).mean);
+    case A::kMin: return v.empty() ? nlohmann::json(nullptr) : nlohmann::json(*std::min_element(v.begin(), v.end()));
+    case A::kMax: return v.empty() ? nlohmann::json(nullptr) : nlohmann::json(*std::max_element(v.begin(), v.end()));
+    case A::kMedian: return v.empty() ? nlohmann::json(nullptr) : nlohmann::json(core::nearest_rank(v, 0.5));
+  }
+  return nullptr;
 }
 
+/// "a.b" -> {"a", "b"}; "a" -> {"a", ""}.
+std::pair<std::string, std::string> split_name(const std::string& name) {
+  const auto dot = name.find('.');
+  if (dot == std::string::npos) return {name, ""};
+  return {name.substr(0, dot), name.substr(dot + 1)};
+}
+
+bool has_interval(sim::Aggregate how) { return how == sim::Aggregate::kRate || how == sim::Aggregate::kMean; }
+
 }  // namespace
+
+const nlohmann::json& metric_value(const nlohmann::json& row, const std::string& name) {
+  static const nlohmann::json null;
+  const auto [outer, inner] = split_name(name);
+  if (!row.contains(outer)) return null;
+  if (inner.empty()) return row.at(outer);
+  return row.at(outer).is_object() && row.at(outer).contains(inner) ? row.at(outer).at(inner) : null;
+}
 
 nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
                          const std::vector<std::pair<std::string, std::string>>& order) {
@@ -44,50 +76,25 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
     std::sort(g.begin(), g.end(), [](const sim::TrialResult* a, const sim::TrialResult* b) {
       return a->seed < b->seed;
     });
-    long long successes = 0, collided = 0, collided_all = 0, timeouts = 0, collisions = 0, touched = 0;
-    std::vector<double> travel, accel, speed, clearance, p50, p95, pmax, trials_per, realtime;
-    for (const auto* r : g) {
-      collided_all += r->collided;
-      timeouts += r->timeouts;
-      collisions += r->collisions;
-      p50.push_back(r->planning_ms_p50);
-      p95.push_back(r->planning_ms_p95);
-      pmax.push_back(r->planning_ms_max);
-      trials_per.push_back(r->planner_stat("trials"));
-      realtime.push_back(r->realtime_factor);
-      if (std::isfinite(r->min_clearance_m)) clearance.push_back(r->min_clearance_m);
-      if (!r->reached_goal) continue;
-      ++successes;
-      collided += r->collided;
-      touched += r->contacts > 0;
-      travel.push_back(r->travel_time_s);
-      accel.push_back(static_cast<double>(r->accelerations + r->decelerations));
-      speed.push_back(r->mean_speed);
-    }
-    const long long n = static_cast<long long>(g.size());
     nlohmann::json row;
     row["scenario"] = key.first;
     row["planner"] = key.second;
-    row["trials"] = n;
-    row["successes"] = successes;
-    row["success_rate"] = rate(successes, n);
-    row["collision_rate"] = rate(collided, successes);
-    row["travel_time_s"] = mean(travel);
-    row["accel_decel"] = mean(accel);
-    row["mean_speed"] = mean(speed);
-    row["collision_rate_all_trials"] = rate(collided_all, n);
-    row["contact_rate"] = rate(touched, successes);
-    row["collisions_total"] = collisions;
-    row["min_clearance_m"] = {{"mean", mean(clearance)["value"]},
-                              {"min", clearance.empty() ? nlohmann::json(nullptr)
-                                                        : nlohmann::json(*std::min_element(clearance.begin(), clearance.end()))}};
-    row["planning_ms"] = {{"p50_median", pct(p50, 0.5)}, {"p95_median", pct(p95, 0.5)},
-                          {"max", pmax.empty() ? 0.0 : *std::max_element(pmax.begin(), pmax.end())}};
-    row["despot_trials_per_decision"] = mean(trials_per)["value"];
-    row["timeouts"] = timeouts;
-    row["realtime_factor"] = {
-        {"median", pct(realtime, 0.5)},
-        {"min", realtime.empty() ? 0.0 : *std::min_element(realtime.begin(), realtime.end())}};
+    row["trials"] = static_cast<long long>(g.size());
+    row["successes"] = static_cast<long long>(
+        std::count_if(g.begin(), g.end(), [](const sim::TrialResult* r) { return r->reached_goal; }));
+    for (const sim::MetricSpec* m : sim::metric_specs()) {
+      std::vector<double> values;
+      for (const auto* r : g) {
+        if (m->over == sim::Over::kSuccessfulTrials && !r->reached_goal) continue;
+        if (const auto v = sim::trial_value(*m, *r)) values.push_back(*v);
+      }
+      const auto [outer, inner] = split_name(m->name);
+      if (inner.empty()) {
+        row[outer] = aggregate(m->how, values);
+      } else {
+        row[outer][inner] = aggregate(m->how, values);
+      }
+    }
     rows.push_back(row);
   }
   return {{"rows", rows}};
@@ -111,40 +118,35 @@ std::string summary_csv(const nlohmann::json& summary, const std::vector<std::st
   };
   std::string out;
   for (const auto& a : axes) out += csv_field(a) + ",";
-  out +=
-      "scenario,planner,trials,successes,success_rate,success_rate_lo,success_rate_hi,"
-      "collision_rate,collision_rate_lo,collision_rate_hi,travel_time_s,travel_time_s_lo,"
-      "travel_time_s_hi,accel_decel,accel_decel_lo,accel_decel_hi,mean_speed,"
-      "collision_rate_all_trials,contact_rate,collisions_total,min_clearance_m_mean,min_clearance_m_min,"
-      "planning_ms_p50_median,planning_ms_p95_median,planning_ms_max,despot_trials_per_decision,"
-      "timeouts,realtime_factor_median,realtime_factor_min\n";
+  out += "scenario,planner,trials,successes";
+  for (const sim::MetricSpec* m : sim::metric_specs()) {
+    std::string column = m->name;
+    std::replace(column.begin(), column.end(), '.', '_');
+    out += "," + column;
+    if (has_interval(m->how)) out += "," + column + "_lo," + column + "_hi";
+  }
+  out += "\n";
   for (const auto& r : summary.at("rows")) {
     std::vector<std::string> f;
     for (const auto& a : axes) {
       const auto& v = r.at("axes").at(a);
       f.push_back(csv_field(v.is_string() ? v.get<std::string>() : v.dump()));
     }
-    for (const char* key : {"scenario", "planner"}) f.push_back(csv_field(r[key].get<std::string>()));
-    f.push_back(num(r["trials"]));
-    f.push_back(num(r["successes"]));
-    for (const char* m : {"success_rate", "collision_rate", "travel_time_s", "accel_decel"}) {
-      f.push_back(num(r[m]["value"]));
-      f.push_back(num(r[m]["ci95"][0]));
-      f.push_back(num(r[m]["ci95"][1]));
+    for (const char* key : {"scenario", "planner"}) f.push_back(csv_field(r.at(key).get<std::string>()));
+    f.push_back(num(r.at("trials")));
+    f.push_back(num(r.at("successes")));
+    for (const sim::MetricSpec* m : sim::metric_specs()) {
+      const nlohmann::json& v = metric_value(r, m->name);
+      if (!has_interval(m->how)) {
+        f.push_back(v.is_object() ? "" : num(v));
+        continue;
+      }
+      const bool ok = v.is_object() && v.contains("value") && v.contains("ci95") && v["ci95"].is_array() &&
+                      v["ci95"].size() == 2;
+      f.push_back(ok ? num(v["value"]) : "");
+      f.push_back(ok ? num(v["ci95"][0]) : "");
+      f.push_back(ok ? num(v["ci95"][1]) : "");
     }
-    f.push_back(num(r["mean_speed"]["value"]));
-    f.push_back(num(r["collision_rate_all_trials"]["value"]));
-    f.push_back(num(r["contact_rate"]["value"]));
-    f.push_back(num(r["collisions_total"]));
-    f.push_back(num(r["min_clearance_m"]["mean"]));
-    f.push_back(num(r["min_clearance_m"]["min"]));
-    f.push_back(num(r["planning_ms"]["p50_median"]));
-    f.push_back(num(r["planning_ms"]["p95_median"]));
-    f.push_back(num(r["planning_ms"]["max"]));
-    f.push_back(num(r["despot_trials_per_decision"]));
-    f.push_back(num(r["timeouts"]));
-    f.push_back(num(r["realtime_factor"]["median"]));
-    f.push_back(num(r["realtime_factor"]["min"]));
     for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + f[i];
     out += "\n";
   }

@@ -1,8 +1,16 @@
 #include "core/stats.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace porca::core {
+
+double nearest_rank(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
 
 std::array<double, 2> wilson_interval(long long k, long long n, double z) {
   if (n <= 0) return {0.0, 1.0};

@@ -21,4 +21,9 @@ struct MeanInterval {
 /// Mean with a t interval; n = 0 gives zeros, n = 1 a zero-width interval.
 MeanInterval mean_interval(const std::vector<double>& values);
 
+/// The q-quantile by nearest rank: the smallest value with at least q of the sample at or below
+/// it (q = 1: the maximum); 0 for an empty sample. The one percentile of trials, summaries and
+/// benchmarks.
+double nearest_rank(std::vector<double> values, double q);
+
 }  // namespace porca::core

@@ -13,7 +13,7 @@ namespace porca::planners {
 
 namespace {
 
-std::vector<const PlannerSpec*>& list() {
+std::vector<const PlannerSpec*>& planner_list() {
   static std::vector<const PlannerSpec*> specs = {
       &const_speed_spec(),
       &reactive_spec(),
@@ -31,7 +31,7 @@ std::string joined_names() {
 }
 
 const PlannerSpec* find(const std::string& name) {
-  for (const PlannerSpec* s : list()) {
+  for (const PlannerSpec* s : planner_list()) {
     if (s->name == name) return s;
   }
   return nullptr;
@@ -39,11 +39,11 @@ const PlannerSpec* find(const std::string& name) {
 
 }  // namespace
 
-const std::vector<const PlannerSpec*>& planner_specs() { return list(); }
+const std::vector<const PlannerSpec*>& planner_specs() { return planner_list(); }
 
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;
-  for (const PlannerSpec* s : list()) names.push_back(s->name);
+  for (const PlannerSpec* s : planner_list()) names.push_back(s->name);
   return names;
 }
 
@@ -54,7 +54,7 @@ const PlannerSpec& planner_spec(const std::string& name) {
 
 void add_planner(const PlannerSpec& spec) {
   if (find(spec.name)) throw std::invalid_argument("add_planner: a planner '" + spec.name + "' exists already");
-  list().push_back(&spec);
+  planner_list().push_back(&spec);
 }
 
 void validate_params(const PlannerParams& params) {

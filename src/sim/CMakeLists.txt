@@ -2,6 +2,7 @@
 add_library(porca_sim STATIC
   crowd_file.cpp
   crowd_sim.cpp
+  metrics.cpp
   model_specs.cpp
   path.cpp
   scenario.cpp

@@ -109,7 +109,7 @@ ModelSpec porca_spec() {
   return s;
 }
 
-std::vector<const ModelSpec*>& list() {
+std::vector<const ModelSpec*>& model_list() {
   static const ModelSpec const_vel = make_model_spec<NoParams>(
       "const-vel", "keeps the current velocity", no_fields(),
       [](const NoParams&) { return std::make_unique<models::ConstVel>(); });
@@ -127,8 +127,8 @@ std::vector<const ModelSpec*>& list() {
   return specs;
 }
 
-const ModelSpec* find(const std::string& name) {
-  for (const ModelSpec* s : list()) {
+const ModelSpec* find_model(const std::string& name) {
+  for (const ModelSpec* s : model_list()) {
     if (s->name == name) return s;
   }
   return nullptr;
@@ -136,29 +136,29 @@ const ModelSpec* find(const std::string& name) {
 
 }  // namespace
 
-const std::vector<const ModelSpec*>& model_specs() { return list(); }
+const std::vector<const ModelSpec*>& model_specs() { return model_list(); }
 
 std::vector<std::string> model_names() {
   std::vector<std::string> out;
-  for (const ModelSpec* s : list()) out.push_back(s->name);
+  for (const ModelSpec* s : model_list()) out.push_back(s->name);
   return out;
 }
 
 const ModelSpec& model_spec(const std::string& name, const std::string& where) {
-  if (const ModelSpec* s = find(name)) return *s;
+  if (const ModelSpec* s = find_model(name)) return *s;
   std::string known;
   for (const auto& n : model_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError(where + ": unknown model '" + name + "' (" + known + ")");
 }
 
 void add_model(const ModelSpec& spec) {
-  if (find(spec.name)) throw std::invalid_argument("add_model: a model '" + spec.name + "' exists already");
-  list().push_back(&spec);
+  if (find_model(spec.name)) throw std::invalid_argument("add_model: a model '" + spec.name + "' exists already");
+  model_list().push_back(&spec);
 }
 
 std::vector<FieldSpec> crowd_param_specs() {
   std::vector<FieldSpec> out;
-  for (const ModelSpec* s : list()) {
+  for (const ModelSpec* s : model_list()) {
     for (const auto& f : s->params) {
       const bool seen = std::any_of(out.begin(), out.end(), [&](const FieldSpec& g) { return g.name == f.name; });
       if (!seen) out.push_back(f);
@@ -169,7 +169,7 @@ std::vector<FieldSpec> crowd_param_specs() {
 
 void check_crowd_params(JsonValue& params) {
   if (!params.is_object()) params.fail("an object");
-  for (const ModelSpec* s : list()) (void)s->configure(params);
+  for (const ModelSpec* s : model_list()) (void)s->configure(params);
   params.finish();
 }
 

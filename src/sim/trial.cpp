@@ -7,21 +7,15 @@
 #include <limits>
 
 #include "core/input_error.h"
+#include "core/stats.h"
 #include "core/text_format.h"
+#include "sim/metric_spec.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
 
 namespace porca::sim {
 
 namespace {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  // Nearest-rank: the smallest value with at least q of the sample at or below it.
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
-}
 
 /// Shortest text of a value stored in single precision (Box2D's positions): short traces.
 void append_float(std::string& out, double x) {
@@ -237,10 +231,10 @@ void summarize_planning(const std::vector<double>& planning_ms, TrialResult& r) 
   double sum = 0.0;
   for (const double x : planning_ms) sum += x;
   r.planning_ms_mean = sum / static_cast<double>(planning_ms.size());
-  r.planning_ms_p50 = percentile(planning_ms, 0.50);
-  r.planning_ms_p95 = percentile(planning_ms, 0.95);
-  r.planning_ms_p99 = percentile(planning_ms, 0.99);
-  r.planning_ms_max = percentile(planning_ms, 1.0);
+  r.planning_ms_p50 = core::nearest_rank(planning_ms, 0.50);
+  r.planning_ms_p95 = core::nearest_rank(planning_ms, 0.95);
+  r.planning_ms_p99 = core::nearest_rank(planning_ms, 0.99);
+  r.planning_ms_max = core::nearest_rank(planning_ms, 1.0);
 }
 
 }  // namespace
@@ -281,6 +275,10 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
   if (trace) start_trace(*trace, scenario, r.planner, seed, *path, world);
 
   if (options.on_step) options.on_step(world);
+  std::vector<std::pair<const MetricSpec*, std::unique_ptr<TrialMeter>>> meters;
+  for (const MetricSpec* m : metric_specs()) {
+    if (m->meter) meters.emplace_back(m, m->meter(scenario));
+  }
   std::vector<double> planning_ms;
   PlannerStatSums stat_sums;
   double speed = spec.start_speed;
@@ -322,6 +320,7 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
                        : pure_pursuit_steering(spec, world.vehicle(), *path);
       const auto& hits = world.step(speed, steering, *path, world_rng);
       if (options.on_step) options.on_step(world);
+      for (auto& [metric, meter] : meters) meter->step(world, cmd, dt);
       r.collisions += static_cast<int>(hits.size());
       r.contacts += static_cast<int>(world.last_contacts().size());
       r.vehicle_contacts += static_cast<int>(world.last_vehicle_contacts().size());
@@ -343,6 +342,7 @@ TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared
   r.travel_time_s = world.time();
   r.collided = r.collisions > 0;
   r.mean_speed = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
+  for (const auto& [metric, meter] : meters) r.measures.emplace_back(metric->name, meter->value(r));
   summarize_planning(planning_ms, r);
   if (r.decisions > 0) r.planner_stats = stat_sums.means(static_cast<double>(r.decisions));
   r.wall_time_s =
@@ -396,6 +396,7 @@ nlohmann::json TrialResult::to_json(bool with_timing) const {
   j["despot_trials_per_decision"] = planner_stat("trials");
   j["pedestrians"] = pedestrians;
   j["sim_time_s"] = sim_time_s;
+  for (const auto& [name, value] : measures) j[name] = value ? nlohmann::json(*value) : nlohmann::json(nullptr);
   if (human_travel_time_s) {
     j["vehicle_contacts"] = vehicle_contacts;
     j["human_travel_time_s"] = *human_travel_time_s;
@@ -451,6 +452,11 @@ TrialResult TrialResult::from_json(const nlohmann::json& j) {
   }
   r.pedestrians = j.at("pedestrians").get<int>();
   r.sim_time_s = j.at("sim_time_s").get<double>();
+  for (const MetricSpec* m : metric_specs()) {
+    if (!m->meter || !j.contains(m->name)) continue;
+    const auto& v = j.at(m->name);
+    r.measures.emplace_back(m->name, v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+  }
   if (j.contains("human_travel_time_s")) {
     r.human_travel_time_s = j.at("human_travel_time_s").get<double>();
     r.vehicle_contacts = j.at("vehicle_contacts").get<int>();

@@ -48,6 +48,9 @@ struct TrialResult {
   std::vector<std::pair<std::string, double>> planner_stats;
   /// The mean per decision of the planner statistic `name`; 0 when it reports none.
   double planner_stat(std::string_view name) const;
+  /// The values of the metrics measured by meters (metric_spec.h), by metric name, in list order;
+  /// each is a field of the trial record (null: nothing measured).
+  std::vector<std::pair<std::string, std::optional<double>>> measures;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;  ///< sim_time_s / wall_time_s.

@@ -33,7 +33,8 @@ TEST(FieldDocs, TheCommittedDocsAreWhatTheTablesMake) {
 }
 
 TEST(FieldDocs, EveryTableStandsInTheDocs) {
-  const std::string docs = read_doc("docs/SCENARIOS.md") + read_doc("docs/PLANNERS.md") + read_doc("docs/MODELS.md");
+  const std::string docs = read_doc("docs/SCENARIOS.md") + read_doc("docs/PLANNERS.md") + read_doc("docs/MODELS.md") +
+                           read_doc("docs/METRICS.md");
   for (const auto& [name, table] : bench::field_tables()) {
     EXPECT_NE(docs.find("<!-- fields: " + name + " -->\n"), std::string::npos) << name;
   }
