@@ -76,3 +76,19 @@ add_test(NAME Distributed.MpiAndShardsEqualOneProcess
 add_test(NAME Replay.BrowserDrawsTheTrace
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/replay_browser_test.py $<TARGET_FILE:porca>)
 set_tests_properties(Replay.BrowserDrawsTheTrace PROPERTIES TIMEOUT 600)
+
+# A contributor's proof (CONTRIBUTING.md): a toy planner, a toy crowd model and a toy metric, each
+# one file entered in one list (tests/extensions/list.cpp), linked into the CLI of the test build
+# only (porca_toys), and run through bench, run, plot and list end to end.
+add_executable(porca_toys extensions/toy_planner.cpp extensions/toy_model.cpp extensions/toy_metric.cpp
+  extensions/list.cpp)
+target_link_libraries(porca_toys PRIVATE porca_cli porca_flags)
+add_executable(extensions_tests extensions/extensions_test.cpp cli/cli_test_util.cpp)
+target_link_libraries(extensions_tests PRIVATE GTest::gtest_main porca_flags)
+target_include_directories(extensions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_compile_definitions(extensions_tests PRIVATE
+  PORCA_BIN="$<TARGET_FILE:porca_toys>"
+  PORCA_PLAIN_BIN="$<TARGET_FILE:porca>"
+  PORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(extensions_tests porca_toys porca)
+gtest_discover_tests(extensions_tests DISCOVERY_TIMEOUT 60)

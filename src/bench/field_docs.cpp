@@ -68,11 +68,29 @@ std::string refresh_field_tables(const std::string& text, const std::string& fil
   return out;
 }
 
+std::string with_missing_sections(std::string text, const std::string& doc) {
+  // A planner or a model new to the list gets a section of its own at the end of its page, so
+  // that adding one needs no hand edit of the docs (CONTRIBUTING.md); its author may move it.
+  const auto add = [&](const std::string& table, const std::string& title, const std::string& summary) {
+    if (text.find(kBegin + table + " -->\n") != std::string::npos) return;
+    text += "\n## " + title + "\n\n" + summary + "\n\n" + kBegin + table + " -->\n" + kEnd + "\n";
+  };
+  if (doc == "docs/PLANNERS.md") {
+    for (const planners::PlannerSpec* p : planners::planner_specs()) add("planner." + p->name, p->name, p->summary);
+  }
+  if (doc == "docs/MODELS.md") {
+    for (const sim::ModelSpec* m : sim::model_specs()) {
+      if (!m->params.empty()) add("model." + m->name, m->name, m->summary);
+    }
+  }
+  return text;
+}
+
 std::vector<std::pair<std::string, std::string>> generated_docs(const std::string& source_dir) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const char* doc : {"docs/SCENARIOS.md", "docs/PLANNERS.md", "docs/MODELS.md", "docs/METRICS.md"}) {
     const std::string path = source_dir + "/" + doc;
-    out.emplace_back(doc, refresh_field_tables(read_text(path), path));
+    out.emplace_back(doc, refresh_field_tables(with_missing_sections(read_text(path), doc), path));
   }
   out.emplace_back("docs/scenario.schema.json", sim::scenario_schema().dump(2) + "\n");
   return out;
