@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.h"
-#include "bench/plot.h"
+#include "viz/plot.h"
 #include "bench/regression.h"
 #include "bench/sweep.h"
 #include "planners/registry.h"
@@ -144,7 +144,7 @@ void add_bench_commands(CLI::App& app) {
   pl->add_option("--out", pd->second, "Where to write the SVGs (default DIR/plots)");
   pl->callback([pd] {
     const std::string file = (std::filesystem::path(pd->first) / "summary.json").string();
-    bench::plot_summary(read_json_file(file), pd->second.empty() ? pd->first + "/plots" : pd->second, file);
+    viz::plot_summary(read_json_file(file), pd->second.empty() ? pd->first + "/plots" : pd->second, file);
   });
 
   auto cr = std::make_shared<std::pair<std::string, std::string>>();

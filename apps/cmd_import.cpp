@@ -3,7 +3,7 @@
 #include <memory>
 #include <optional>
 
-#include "bench/import.h"
+#include "data/import.h"
 #include "commands.h"
 #include "sim/crowd_file.h"
 
@@ -11,7 +11,7 @@ namespace porca::cli {
 
 void add_import_commands(CLI::App& app) {
   struct Options {
-    bench::ImportConfig config;
+    data::ImportConfig config;
     long long vehicle = -1;
     double start = -1.0, duration = -1.0;
     std::string out;
@@ -33,12 +33,12 @@ void add_import_commands(CLI::App& app) {
   c->add_option("--out", o->out, "Scenario file to write")->required();
   c->add_flag("--force", o->force, "Overwrite --out if it exists");
   c->callback([o, veh, start, duration] {
-    bench::ImportConfig cfg = o->config;
+    data::ImportConfig cfg = o->config;
     if (*veh) cfg.vehicle = o->vehicle;
     if (*start) cfg.start = o->start;
     if (*duration) cfg.duration = o->duration;
     prepare_output_file(o->out, o->force, "--out");
-    const auto scenario = bench::import_scenario(cfg);
+    const auto scenario = data::import_scenario(cfg);
     write_file_atomically(o->out, scenario.dump() + "\n");
     const auto& src = scenario["recording"]["source"];
     std::cerr << "porca import: " << o->out << ": " << src["people"] << " people (" << src["dropped_people"]

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/predict.h"
-#include "bench/trajectories.h"
+#include "data/predict.h"
+#include "data/trajectories.h"
 #include "commands.h"
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
@@ -41,7 +41,7 @@ void run_predict(const PredictOptions& o) {
     prepare_output_file(o.out, o.force, "--out");
     prepare_output_file(csv.string(), o.force, "--out (its CSV)");
   }
-  bench::PredictParams p;
+  data::PredictParams p;
   p.threshold = o.threshold;
   p.threads = o.threads;
   p.radius = o.radius;
@@ -54,14 +54,14 @@ void run_predict(const PredictOptions& o) {
   }
   if (p.models.empty()) throw InputError("--models: no model given");
   // Load everything first: bad data fails before any output is written.
-  std::vector<bench::Dataset> sets;
-  for (const auto& d : o.data) sets.push_back(bench::load_dataset(d, o.format));
+  std::vector<data::Dataset> sets;
+  for (const auto& d : o.data) sets.push_back(data::load_dataset(d, o.format));
   nlohmann::json result;
   result["threshold"] = o.threshold;
   result["datasets"] = nlohmann::json::array();
   long long windows = 0;
   for (const auto& d : sets) {
-    auto r = bench::evaluate_dataset(d, p);
+    auto r = data::evaluate_dataset(d, p);
     windows += r["windows"].get<long long>();
     std::cerr << "porca predict: " << d.name << ": " << r["windows"] << " windows\n";
     result["datasets"].push_back(std::move(r));
@@ -73,7 +73,7 @@ void run_predict(const PredictOptions& o) {
     return;
   }
   write_file_atomically(o.out, result.dump(2) + "\n");
-  write_file_atomically(csv.string(), bench::predict_csv(result));
+  write_file_atomically(csv.string(), data::predict_csv(result));
   nlohmann::json line = {{"datasets", sets.size()}, {"windows", windows}, {"models", p.models}, {"wall_time_s", s}, {"out", o.out}};
   std::cout << line.dump() << "\n";
 }

@@ -1,13 +1,13 @@
-// porca render: draws a trial trace as SVG (bench/render.h); porca replay: one or two traces as
-// an animated, self-contained HTML page (bench/replay.h).
+// porca render: draws a trial trace as SVG (viz/render.h); porca replay: one or two traces as
+// an animated, self-contained HTML page (viz/replay.h).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "bench/render.h"
-#include "bench/replay.h"
+#include "viz/render.h"
+#include "viz/replay.h"
 #include "commands.h"
 #include "sim/crowd_file.h"
 #include "core/json_reader.h"
@@ -20,7 +20,7 @@ struct RenderOptions {
   std::string trace;
   std::string out;
   std::string path;
-  bench::RenderStyle style;
+  viz::RenderStyle style;
   bool force = false;
 };
 
@@ -29,7 +29,7 @@ void render(const RenderOptions& o) {
   const auto trace = read_json_file(o.trace);
   nlohmann::json overlay;
   if (!o.path.empty()) overlay = read_json_file(o.path);
-  write_file_atomically(o.out, bench::render_trace_svg(trace, o.style, o.path.empty() ? nullptr : &overlay, o.trace));
+  write_file_atomically(o.out, viz::render_trace_svg(trace, o.style, o.path.empty() ? nullptr : &overlay, o.trace));
 }
 
 struct ReplayOptions {
@@ -40,9 +40,9 @@ struct ReplayOptions {
 
 void replay(const ReplayOptions& o) {
   prepare_output_file(o.out, o.force, "-o");
-  std::vector<bench::ReplayTrace> traces;
+  std::vector<viz::ReplayTrace> traces;
   for (const auto& file : o.traces) traces.push_back({read_json_file(file), file});
-  write_file_atomically(o.out, bench::replay_html(traces));
+  write_file_atomically(o.out, viz::replay_html(traces));
 }
 
 }  // namespace

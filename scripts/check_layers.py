@@ -1,17 +1,27 @@
 #!/usr/bin/env python3
-"""The layering rule (docs/DESIGN.md): apps > bench > planners > sim > models > core, each layer includes
-only its own headers and those of the layers below. Prints every back edge (FILE:LINE: the
-include) and exits 1 if there is one.
+"""The layering rule (docs/DESIGN.md): core < models < sim < planners < bench, with data and viz
+beside planners (they use sim and below; bench uses all): each layer includes only its own
+headers and those of the layers it may use. Prints every back edge (FILE:LINE: the include) and
+exits 1 if there is one.
     scripts/check_layers.py [SOURCE_DIR]"""
 import os, re, sys
 
-ORDER = ["core", "models", "sim", "planners", "bench"]
+USES = {
+    "core": [],
+    "models": ["core"],
+    "sim": ["core", "models"],
+    "planners": ["core", "models", "sim"],
+    "data": ["core", "models", "sim"],
+    "viz": ["core", "models", "sim"],
+    "bench": ["core", "models", "sim", "planners", "data", "viz"],
+}
+ORDER = list(USES)
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
 include = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/')
 bad = []
 checked = 0
 for layer in ORDER:
-    allowed = set(ORDER[: ORDER.index(layer) + 1])
+    allowed = set(USES[layer] + [layer])
     for dirpath, _, files in os.walk(os.path.join(root, "src", layer)):
         for name in sorted(files):
             if not name.endswith((".h", ".cpp")):

@@ -19,7 +19,7 @@ add_executable(models_tests
   models/velocity_obstacle_test.cpp)
 target_link_libraries(models_tests PRIVATE porca_models GTest::gtest_main porca_flags)
 target_compile_definitions(models_tests PRIVATE
-  PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp sim/path_test.cpp sim/files_test.cpp
@@ -39,8 +39,19 @@ target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main po
 target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 gtest_discover_tests(planners_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-add_executable(bench_tests bench/summary_test.cpp bench/predict_test.cpp bench/regression_test.cpp bench/plot_test.cpp
-  bench/sweep_test.cpp bench/replay_test.cpp bench/import_test.cpp bench/field_docs_test.cpp)
+add_executable(data_tests data/predict_test.cpp data/import_test.cpp)
+target_link_libraries(data_tests PRIVATE porca_data porca_viz porca_planners GTest::gtest_main porca_flags)
+target_include_directories(data_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+target_compile_options(data_tests PRIVATE -Wno-restrict)  # GCC bug 105329, as below
+gtest_discover_tests(data_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(viz_tests viz/plot_test.cpp viz/replay_test.cpp)
+target_link_libraries(viz_tests PRIVATE porca_viz GTest::gtest_main porca_flags)
+target_include_directories(viz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+target_compile_options(viz_tests PRIVATE -Wno-restrict)
+gtest_discover_tests(viz_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(bench_tests bench/summary_test.cpp bench/regression_test.cpp bench/sweep_test.cpp bench/field_docs_test.cpp)
 target_link_libraries(bench_tests PRIVATE porca_bench GTest::gtest_main porca_flags)
 # GCC 12's -Wrestrict false positive on inlined std::string appends (GCC bug 105329).
 target_compile_options(bench_tests PRIVATE -Wno-restrict)
@@ -53,7 +64,7 @@ target_link_libraries(cli_tests PRIVATE porca_planners GTest::gtest_main porca_f
 target_compile_definitions(cli_tests PRIVATE
   PORCA_BIN="$<TARGET_FILE:porca>"
   PORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 add_dependencies(cli_tests porca)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
@@ -74,7 +85,7 @@ add_test(NAME Distributed.MpiAndShardsEqualOneProcess
 # the asan test preset (CMakePresets.json): the page code is ASan-tested by replay_test.cpp, and
 # the browser costs CI time.
 add_test(NAME Replay.BrowserDrawsTheTrace
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/replay_browser_test.py $<TARGET_FILE:porca>)
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/viz/replay_browser_test.py $<TARGET_FILE:porca>)
 set_tests_properties(Replay.BrowserDrawsTheTrace PROPERTIES TIMEOUT 600)
 
 # A contributor's proof (CONTRIBUTING.md): a toy planner, a toy crowd model and a toy metric, each

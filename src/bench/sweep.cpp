@@ -8,7 +8,7 @@
 
 #include "bench/bench.h"
 #include "bench/directory_lock.h"
-#include "bench/plot.h"
+#include "viz/plot.h"
 #include "bench/summary.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
@@ -166,7 +166,7 @@ nlohmann::json run_sweep(const SweepConfig& c) {
   }
   write_file_atomically((fs::path(c.out) / "sweep.json").string(), sweep.dump(2) + "\n");
   write_file_atomically((fs::path(c.out) / "sweep.csv").string(), sweep_csv(sweep));
-  if (axes.size() == 1) plot_sweep(sweep, (fs::path(c.out) / "plots").string());
+  if (axes.size() == 1) viz::plot_sweep(sweep, (fs::path(c.out) / "plots").string());
   return sweep;
 }
 

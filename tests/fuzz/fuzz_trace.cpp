@@ -1,6 +1,6 @@
 // Traces as `porca render` and `porca replay` read them.
-#include "bench/render.h"
-#include "bench/replay.h"
+#include "viz/render.h"
+#include "viz/replay.h"
 #include "fuzz_util.h"
 #include "core/input_error.h"
 #include "core/json_reader.h"
@@ -10,10 +10,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const auto trace = parse_json_text(fuzz::text(data, size), "trace.json");
     try {
-      (void)bench::render_trace_svg(trace, {}, nullptr, "trace.json");
+      (void)viz::render_trace_svg(trace, {}, nullptr, "trace.json");
     } catch (const InputError&) {
     }
-    (void)bench::replay_html({{trace, "trace.json"}});
+    (void)viz::replay_html({{trace, "trace.json"}});
   } catch (const InputError&) {
   }
   return 0;

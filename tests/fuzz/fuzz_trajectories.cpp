@@ -3,8 +3,8 @@
 // "#vehicles" the vehicle file beside it.
 #include <filesystem>
 
-#include "bench/predict.h"
-#include "bench/trajectories.h"
+#include "data/predict.h"
+#include "data/trajectories.h"
 #include "fuzz_util.h"
 #include "core/input_error.h"
 
@@ -14,11 +14,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int format = data[0] % 3;
   const std::string body = fuzz::text(data + 1, size - 1);
   try {
-    bench::Dataset d;
+    data::Dataset d;
     if (format == 0) {
-      d.clips.push_back(bench::read_ethucy(fuzz::scratch_file("ethucy.txt", data + 1, size - 1)));
+      d.clips.push_back(data::read_ethucy(fuzz::scratch_file("ethucy.txt", data + 1, size - 1)));
     } else if (format == 1) {
-      d.clips.push_back(bench::read_obsmat(fuzz::scratch_file("obsmat.txt", data + 1, size - 1)));
+      d.clips.push_back(data::read_obsmat(fuzz::scratch_file("obsmat.txt", data + 1, size - 1)));
     } else {
       const auto cut = body.find("\n#vehicles\n");
       const std::string ped = body.substr(0, cut);
@@ -30,12 +30,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         return dir + "/" + name;
       };
       write("clip_traj_veh_filtered.csv", veh);
-      d.clips.push_back(bench::read_vci(write("clip_traj_ped_filtered.csv", ped), size % 2 == 0));
+      d.clips.push_back(data::read_vci(write("clip_traj_ped_filtered.csv", ped), size % 2 == 0));
     }
     if (d.clips[0].pedestrians.size() > 60) return 0;
-    bench::PredictParams p;
+    data::PredictParams p;
     p.threads = 1;
-    (void)bench::evaluate_dataset(d, p);
+    (void)data::evaluate_dataset(d, p);
   } catch (const InputError&) {
   }
   return 0;

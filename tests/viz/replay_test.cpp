@@ -1,6 +1,6 @@
 // The replay page's data: positions survive the integer encoding, events follow the trace, a
 // pedestrian who leaves and returns gets two tracks, and nothing in a name can end the script.
-#include "bench/replay.h"
+#include "viz/replay.h"
 
 #include <cmath>
 #include <string>
@@ -62,7 +62,7 @@ json page_data(const std::string& page) {
 }
 
 TEST(Replay, PositionsSurviveTheEncodingToHalfACentimetre) {
-  const auto data = page_data(bench::replay_html({{small_trace(), "t.json"}}));
+  const auto data = page_data(viz::replay_html({{small_trace(), "t.json"}}));
   const auto& run = data.at("runs").at(0);
   ASSERT_EQ(run["t"], json({0, 333, 667}));
   EXPECT_EQ(run["vehicle"]["x"], json({0, 333, 667}));
@@ -86,7 +86,7 @@ TEST(Replay, PositionsSurviveTheEncodingToHalfACentimetre) {
 }
 
 TEST(Replay, EventsAndDecisionsFollowTheTrace) {
-  const auto run = page_data(bench::replay_html({{small_trace(), "t.json"}}))["runs"][0];
+  const auto run = page_data(viz::replay_html({{small_trace(), "t.json"}}))["runs"][0];
   EXPECT_EQ(run["events"], json({{{"step", 1}, {"kind", "collision"}, {"id", 0}},
                                  {{"step", 2}, {"kind", "contact"}, {"id", 1}}}));
   ASSERT_EQ(run["decisions"].size(), 1u);
@@ -98,7 +98,7 @@ TEST(Replay, EventsAndDecisionsFollowTheTrace) {
 
 TEST(Replay, TwoTracesAndNoMarkupFromNames) {
   const std::string page =
-      bench::replay_html({{small_trace("</script><script>alert(1)</script>"), "a.json"}, {small_trace(), "b.json"}});
+      viz::replay_html({{small_trace("</script><script>alert(1)</script>"), "a.json"}, {small_trace(), "b.json"}});
   EXPECT_EQ(page.find("<script>alert"), std::string::npos);
   EXPECT_EQ(page.find("/*PORCA_REPLAY_DATA*/"), std::string::npos);
   const auto data = page_data(page);
@@ -112,13 +112,13 @@ TEST(Replay, ATraceOfTheWrongShapeNamesTheStepAndField) {
   auto t = small_trace();
   t["steps"][1]["pedestrians"][0][1] = "x";
   try {
-    (void)bench::replay_html({{t, "bad.json"}});
+    (void)viz::replay_html({{t, "bad.json"}});
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "bad.json: steps[1].pedestrians[].x: expected a number, got string");
   }
-  EXPECT_THROW(bench::replay_html({}), InputError);
-  EXPECT_THROW(bench::replay_html({{small_trace(), "a"}, {small_trace(), "b"}, {small_trace(), "c"}}), InputError);
+  EXPECT_THROW(viz::replay_html({}), InputError);
+  EXPECT_THROW(viz::replay_html({{small_trace(), "a"}, {small_trace(), "b"}, {small_trace(), "c"}}), InputError);
 }
 
 }  // namespace

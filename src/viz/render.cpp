@@ -1,4 +1,4 @@
-#include "bench/render.h"
+#include "viz/render.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "core/input_error.h"
 
-namespace porca::bench {
+namespace porca::viz {
 
 namespace {
 
@@ -208,4 +208,4 @@ std::string render_trace_svg(const nlohmann::json& trace, const RenderStyle& sty
   }
 }
 
-}  // namespace porca::bench
+}  // namespace porca::viz

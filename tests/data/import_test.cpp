@@ -1,7 +1,7 @@
 // porca import on a synthetic recorded clip: replayed people are exactly where the recording puts
 // them at every step, the scenario runs with every planner and renders with the human's drive, and
 // clips that cannot be a scenario are refused naming the file, the row or the flag.
-#include "bench/import.h"
+#include "data/import.h"
 
 #include <cmath>
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "bench/render.h"
+#include "viz/render.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "core/input_error.h"
@@ -75,8 +75,8 @@ ClipFiles standard_clip(const std::string& name) {
   return c;
 }
 
-bench::ImportConfig config(const ClipFiles& c, const std::string& crowd) {
-  bench::ImportConfig cfg;
+data::ImportConfig config(const ClipFiles& c, const std::string& crowd) {
+  data::ImportConfig cfg;
   cfg.data = c.ped_file();
   cfg.format = "vci";
   cfg.crowd = crowd;
@@ -95,7 +95,7 @@ std::optional<models::Vec2> recorded(const std::vector<Row>& rows, double t) {
 
 TEST(Import, ReplayedPeopleAreWhereTheRecordingSaysAtEveryStep) {
   const ClipFiles c = standard_clip("replay");
-  const auto imported = bench::import_scenario(config(c, "replay"));
+  const auto imported = data::import_scenario(config(c, "replay"));
   const sim::Scenario s = sim::parse_scenario(imported, "imported", "clip");
   ASSERT_EQ(s.crowd.pedestrians.size(), 3u);
   ASSERT_TRUE(s.recording);
@@ -128,7 +128,7 @@ TEST(Import, ImportedScenariosMatchTheScenarioSchema) {
   auto c = standard_clip("schema");
   for (const std::string crowd : {"replay", "reactive"}) {
     SCOPED_TRACE(crowd);
-    const auto errors = schema_errors(bench::import_scenario(config(c, crowd)));
+    const auto errors = schema_errors(data::import_scenario(config(c, crowd)));
     EXPECT_TRUE(errors.empty()) << errors.front();
   }
 }
@@ -136,7 +136,7 @@ TEST(Import, ImportedScenariosMatchTheScenarioSchema) {
 TEST(Import, AClipRunsWithEveryPlannerAndRendersTheHumanDrive) {
   const ClipFiles c = standard_clip("planners");
   for (const std::string crowd : {"replay", "reactive"}) {
-    const auto imported = bench::import_scenario(config(c, crowd));
+    const auto imported = data::import_scenario(config(c, crowd));
     const sim::Scenario s = sim::parse_scenario(imported, "imported", "clip");
     EXPECT_EQ(s.obstacles.size(), 1u);  // the parked vehicle
     for (const auto& name : planners::planner_names()) {
@@ -144,7 +144,7 @@ TEST(Import, AClipRunsWithEveryPlannerAndRendersTheHumanDrive) {
       const auto r = planners::run_named_trial(sim::compile(s), name, {}, 5, &trace);
       EXPECT_GT(r.decisions, 0) << crowd << " " << name;
       EXPECT_TRUE(r.reached_goal) << crowd << " " << name;
-      const auto svg = bench::render_trace_svg(nlohmann::json::parse(trace), {}, nullptr, "trace");
+      const auto svg = viz::render_trace_svg(nlohmann::json::parse(trace), {}, nullptr, "trace");
       EXPECT_NE(svg.find("#2ca02c"), std::string::npos) << "the recorded drive is drawn";
     }
   }
@@ -154,7 +154,7 @@ TEST(Import, ReactivePeopleStartFromTheirRecordedStatesAndWalkToTheirRecordedEnd
   const ClipFiles c = standard_clip("reactive");
   auto cfg = config(c, "reactive");
   cfg.model = "social-force";
-  const sim::Scenario s = sim::parse_scenario(bench::import_scenario(cfg), "imported", "clip");
+  const sim::Scenario s = sim::parse_scenario(data::import_scenario(cfg), "imported", "clip");
   EXPECT_EQ(s.crowd.model, "social-force");
   ASSERT_EQ(s.crowd.pedestrians.size(), 3u);
   const auto& p1 = s.crowd.pedestrians[0];
@@ -167,9 +167,9 @@ TEST(Import, ReactivePeopleStartFromTheirRecordedStatesAndWalkToTheirRecordedEnd
   EXPECT_EQ(s.goals.size(), 2u);
 }
 
-void expect_refused(const bench::ImportConfig& cfg, const std::string& needle) {
+void expect_refused(const data::ImportConfig& cfg, const std::string& needle) {
   try {
-    (void)bench::import_scenario(cfg);
+    (void)data::import_scenario(cfg);
     ADD_FAILURE() << "accepted; expected an error naming " << needle;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();

@@ -1,4 +1,4 @@
-#include "bench/trajectories.h"
+#include "data/trajectories.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/input_error.h"
 #include "core/text_format.h"
 
-namespace porca::bench {
+namespace porca::data {
 
 namespace fs = std::filesystem;
 
@@ -295,4 +295,4 @@ Dataset load_dataset(const std::string& path, const std::string& format) {
   return d;
 }
 
-}  // namespace porca::bench
+}  // namespace porca::data

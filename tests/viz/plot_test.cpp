@@ -1,5 +1,5 @@
 // porca plot's charts: one SVG per metric, a bar per row, and errors for summaries of the wrong shape.
-#include "bench/plot.h"
+#include "viz/plot.h"
 
 #include <filesystem>
 #include <fstream>
@@ -48,7 +48,7 @@ struct PlotOut {
 
 TEST(Plot, OneChartPerMetricWithABarPerRow) {
   PlotOut out;
-  bench::plot_summary(summary(), out.dir.string(), "summary.json");
+  viz::plot_summary(summary(), out.dir.string(), "summary.json");
   for (const char* m : {"success_rate", "collision_rate", "travel_time_s", "accel_decel"}) {
     const auto svg = read(out.dir / (std::string(m) + ".svg"));
     ASSERT_FALSE(svg.empty()) << m;
@@ -73,11 +73,11 @@ TEST(Plot, OneChartPerMetricWithABarPerRow) {
 
 TEST(Plot, SummariesOfTheWrongShapeAreInputErrors) {
   PlotOut out;
-  EXPECT_THROW(bench::plot_summary(json{{"rows", 3}}, out.dir.string(), "summary.json"), InputError);
-  EXPECT_THROW(bench::plot_summary(json::array({1, 2}), out.dir.string(), "summary.json"), InputError);
+  EXPECT_THROW(viz::plot_summary(json{{"rows", 3}}, out.dir.string(), "summary.json"), InputError);
+  EXPECT_THROW(viz::plot_summary(json::array({1, 2}), out.dir.string(), "summary.json"), InputError);
   auto bad = summary();
   bad["rows"][1]["success_rate"]["value"] = "x";
-  EXPECT_THROW(bench::plot_summary(bad, out.dir.string(), "summary.json"), InputError);
+  EXPECT_THROW(viz::plot_summary(bad, out.dir.string(), "summary.json"), InputError);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace porca::bench {
+namespace porca::data {
 
 struct ImportConfig {
   std::string data;             ///< The pedestrian file (vci: *_traj_ped_filtered.csv).
@@ -29,4 +29,4 @@ struct ImportConfig {
 /// window shorter than one planner period, malformed or non-finite rows.
 nlohmann::json import_scenario(const ImportConfig& config);
 
-}  // namespace porca::bench
+}  // namespace porca::data

@@ -1,4 +1,4 @@
-#include "bench/replay.h"
+#include "viz/replay.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "core/input_error.h"
 
-namespace porca::bench {
+namespace porca::viz {
 
 namespace {
 
@@ -307,4 +307,4 @@ std::string replay_html(const std::vector<ReplayTrace>& traces) {
   return page;
 }
 
-}  // namespace porca::bench
+}  // namespace porca::viz

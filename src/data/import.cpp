@@ -1,18 +1,18 @@
 #include "sim/model_spec.h"
-#include "bench/import.h"
+#include "data/import.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
-#include "bench/trajectories.h"
+#include "data/trajectories.h"
 #include "models/vehicle_footprint.h"
 #include "core/input_error.h"
 #include "sim/scenario.h"
 #include "core/text_format.h"
 
-namespace porca::bench {
+namespace porca::data {
 
 namespace {
 
@@ -457,4 +457,4 @@ nlohmann::json import_scenario(const ImportConfig& c) {
   return s;
 }
 
-}  // namespace porca::bench
+}  // namespace porca::data

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace porca::bench {
+namespace porca::viz {
 
 /// One bar chart per Table II metric (a bar per scenario and planner, with its 95% interval), in
 /// out_dir/METRIC.svg. `source` names the summary in error messages; a summary that is not
@@ -17,4 +17,4 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
 /// to scale, others evenly spaced), a line per planner with 95% intervals, in out_dir.
 void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir);
 
-}  // namespace porca::bench
+}  // namespace porca::viz

@@ -1,4 +1,4 @@
-#include "bench/plot.h"
+#include "viz/plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "core/input_error.h"
 #include "sim/metric_spec.h"
 
-namespace porca::bench {
+namespace porca::viz {
 
 namespace fs = std::filesystem;
 
@@ -241,4 +241,4 @@ void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir) {
   }
 }
 
-}  // namespace porca::bench
+}  // namespace porca::viz

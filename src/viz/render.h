@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace porca::bench {
+namespace porca::viz {
 
 struct RenderStyle {
   double interval = 1.0;  ///< s between drawn vehicle footprints, > 0.
@@ -19,4 +19,4 @@ struct RenderStyle {
 std::string render_trace_svg(const nlohmann::json& trace, const RenderStyle& style,
                              const nlohmann::json* path_overlay, const std::string& source);
 
-}  // namespace porca::bench
+}  // namespace porca::viz

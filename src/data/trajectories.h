@@ -1,5 +1,5 @@
 // Real pedestrian (and vehicle) tracks for the prediction benchmark (the paper's Table I), read
-// from the three formats in shared/data/trajectories (see its SOURCES.md):
+// from three formats (docs/DATA.md says where each data set comes from):
 //  - "ethucy": the ETH/UCY benchmark text files, `frame ped_id x y`, one sample per 0.4 s;
 //  - "obsmat": the original BIWI annotation, `frame ped_id x z y vx vz vy` (x = column 3,
 //    y = column 5), one sample per 0.4 s (6 frames in seq_eth, 10 in seq_hotel);
@@ -14,7 +14,7 @@
 
 #include "models/geometry.h"
 
-namespace porca::bench {
+namespace porca::data {
 
 using models::Vec2;
 
@@ -67,4 +67,4 @@ Clip read_obsmat(const std::string& file);
 /// CITR's (every 10th of 29.97 fps; the golf cart 2.2 x 1.2 m).
 Clip read_vci(const std::string& ped_file, bool dut);
 
-}  // namespace porca::bench
+}  // namespace porca::data

@@ -1,7 +1,7 @@
 // porca replay: one or two trial traces (porca run --trace) as one self-contained HTML page that
 // plays them on one time line (canvas drawing, no network, no external scripts or fonts).
 //
-// The page (src/bench/replay_page.html, compiled in) draws the scene, the clearance plot, the
+// The page (src/viz/replay_page.html, compiled in) draws the scene, the clearance plot, the
 // collision list and, for the POMDP planners, each decision's bounds and beliefs; the controls and
 // the address options (#t=, &intentions=, &play=, &speed=, &bench=) are documented in
 // docs/REPLAY.md. The trial data is stored as integers (cm for pedestrians, mm for the vehicle
@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace porca::bench {
+namespace porca::viz {
 
 struct ReplayTrace {
   nlohmann::json trace;  ///< A parsed porca-trace/1.
@@ -25,4 +25,4 @@ struct ReplayTrace {
 /// source, the step and the field.
 std::string replay_html(const std::vector<ReplayTrace>& traces);
 
-}  // namespace porca::bench
+}  // namespace porca::viz

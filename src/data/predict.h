@@ -19,9 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/trajectories.h"
+#include "data/trajectories.h"
 
-namespace porca::bench {
+namespace porca::data {
 
 struct PredictParams {
   std::vector<std::string> models = {"const-vel", "pref-vel", "orca", "porca"};
@@ -46,4 +46,4 @@ std::vector<std::pair<std::size_t, std::size_t>> clip_windows(const Clip& clip);
 /// CSV rows "dataset,split,model,windows,success_rate,success_lo,success_hi,ade,fde".
 std::string predict_csv(const nlohmann::json& result);
 
-}  // namespace porca::bench
+}  // namespace porca::data

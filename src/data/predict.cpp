@@ -1,5 +1,5 @@
 #include "sim/model_spec.h"
-#include "bench/predict.h"
+#include "data/predict.h"
 
 #include <omp.h>
 
@@ -13,7 +13,7 @@
 #include "core/input_error.h"
 #include "core/text_format.h"
 
-namespace porca::bench {
+namespace porca::data {
 
 namespace {
 
@@ -349,4 +349,4 @@ std::string predict_csv(const nlohmann::json& result) {
   return out;
 }
 
-}  // namespace porca::bench
+}  // namespace porca::data
