@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "sim/trace.h"
 
 namespace porca::viz {
 
@@ -164,9 +165,9 @@ void draw_vehicle(std::ostringstream& svg, const nlohmann::json& map, const nloh
 
 std::string render_trace_svg(const nlohmann::json& trace, const RenderStyle& style,
                              const nlohmann::json* path_overlay, const std::string& source) {
-  if (!trace.is_object() || !trace.contains("format") || trace["format"] != "porca-trace/1" ||
-      !trace.contains("steps") || !trace["steps"].is_array()) {
-    throw InputError(source + ": not a porca trace (expected \"format\": \"porca-trace/1\")");
+  sim::check_trace_format(trace, source);
+  if (!trace.contains("steps") || !trace["steps"].is_array()) {
+    throw InputError(source + ": not a porca trace (expected \"format\": \"" + sim::kTraceFormat + "\")");
   }
   try {
     const auto& map = trace.at("map");

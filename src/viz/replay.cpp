@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/input_error.h"
+#include "sim/trace.h"
 
 namespace porca::viz {
 
@@ -18,76 +19,14 @@ constexpr std::string_view kPage =
     ;
 constexpr std::string_view kDataMarker = "/*PORCA_REPLAY_DATA*/null";
 
-// Beyond this (m, m/s, s) a trace is not one of ours: the integer encoding would overflow.
-constexpr double kMaxMagnitude = 1e7;
-
-// Reads one trace, with errors that name the file, the step and the field.
-class TraceReader {
- public:
-  explicit TraceReader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw InputError(source_ + ": " + where + ": " + what);
-  }
-
-  const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& where) const {
-    if (!j.is_object() || !j.contains(key)) fail(where, std::string("missing field \"") + key + "\"");
-    return j[key];
-  }
-
-  double number(const nlohmann::json& j, const std::string& where) const {
-    if (!j.is_number()) fail(where, "expected a number, got " + std::string(j.type_name()));
-    const double x = j.get<double>();
-    if (!std::isfinite(x) || std::fabs(x) > kMaxMagnitude) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%g", x);
-      fail(where, std::string("value ") + text + " outside [-1e7, 1e7]");
-    }
-    return x;
-  }
-
-  const nlohmann::json& array(const nlohmann::json& j, const std::string& where,
-                              std::size_t min_size = 0) const {
-    if (!j.is_array()) fail(where, "expected an array, got " + std::string(j.type_name()));
-    if (j.size() < min_size) fail(where, "expected at least " + std::to_string(min_size) + " entries");
-    return j;
-  }
-
-  nlohmann::json point(const nlohmann::json& j, const std::string& where) const {
-    array(j, where, 2);
-    return nlohmann::json::array({rounded(number(j[0], where + "[0]"), 100),
-                                  rounded(number(j[1], where + "[1]"), 100)});
-  }
-
-  nlohmann::json points(const nlohmann::json& j, const std::string& where) const {
-    nlohmann::json out = nlohmann::json::array();
-    std::size_t i = 0;
-    for (const auto& p : array(j, where)) out.push_back(point(p, where + "[" + std::to_string(i++) + "]"));
-    return out;
-  }
-
-  int integer(const nlohmann::json& j, const std::string& where) const {
-    if (!j.is_number_integer()) fail(where, "expected an integer");
-    const long long v = j.get<long long>();
-    if (v < -1000000000LL || v > 1000000000LL) fail(where, "value " + std::to_string(v) + " outside [-1e9, 1e9]");
-    return static_cast<int>(v);
-  }
-
-  static double rounded(double x, double per_unit) { return std::round(x * per_unit) / per_unit; }
-  static long long quantized(double x, double per_unit) { return std::llround(x * per_unit); }
-
- private:
-  std::string source_;
-};
-
-int action_code(const nlohmann::json& a, const TraceReader& r, const std::string& where) {
+int action_code(const nlohmann::json& a, const sim::TraceReader& r, const std::string& where) {
   if (a == "ACCELERATE") return 0;
   if (a == "MAINTAIN") return 1;
   if (a == "DECELERATE") return 2;
   r.fail(where, "expected ACCELERATE, MAINTAIN or DECELERATE");
 }
 
-nlohmann::json encode_map(const nlohmann::json& trace, const TraceReader& r) {
+nlohmann::json encode_map(const nlohmann::json& trace, const sim::TraceReader& r) {
   const auto& map = r.field(trace, "map", "trace");
   const auto& bounds = r.array(r.field(map, "bounds", "map"), "map.bounds", 2);
   nlohmann::json out;
@@ -107,7 +46,7 @@ nlohmann::json encode_map(const nlohmann::json& trace, const TraceReader& r) {
   for (const char* key : {"length", "width", "goal_tolerance"}) {
     const double x = r.number(r.field(v, key, "map.vehicle"), std::string("map.vehicle.") + key);
     if (x < 0) r.fail(std::string("map.vehicle.") + key, "must be >= 0");
-    vehicle[key] = TraceReader::rounded(x, 1000);
+    vehicle[key] = sim::TraceReader::rounded(x, 1000);
   }
   vehicle["goal"] = r.point(r.field(v, "goal", "map.vehicle"), "map.vehicle.goal");
   out["vehicle"] = vehicle;
@@ -134,10 +73,8 @@ struct TrackBuilder {
 };
 
 nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source) {
-  const TraceReader r(source);
-  if (!trace.is_object() || !trace.contains("format") || trace["format"] != "porca-trace/1") {
-    throw InputError(source + ": not a porca trace (expected \"format\": \"porca-trace/1\")");
-  }
+  const sim::TraceReader r(source);
+  sim::check_trace_format(trace, source);
   nlohmann::json run;
   run["map"] = encode_map(trace, r);
   const double dt = r.number(r.field(trace, "dt", "trace"), "dt");
@@ -155,7 +92,7 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
     r.array(e, "pedestrian_radii[]", 2);
     const double radius = r.number(e[1], "pedestrian_radii[].radius");
     if (radius <= 0) r.fail("pedestrian_radii", "a radius must be > 0");
-    radius_mm[r.integer(e[0], "pedestrian_radii[].id")] = TraceReader::quantized(radius, 1000);
+    radius_mm[r.integer(e[0], "pedestrian_radii[].id")] = sim::TraceReader::quantized(radius, 1000);
   }
 
   const auto& steps = r.array(r.field(trace, "steps", "trace"), "steps", 1);
@@ -173,15 +110,15 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
     const double tk = r.number(r.field(step, "t", where), where + ".t");
     if (tk < previous_t) r.fail(where + ".t", "time goes backwards");
     previous_t = tk;
-    t.push_back(TraceReader::quantized(tk, 1000));
+    t.push_back(sim::TraceReader::quantized(tk, 1000));
     const auto& v = r.field(step, "vehicle", where);
-    x.push_back(TraceReader::quantized(r.number(r.field(v, "x", where), where + ".vehicle.x"), 1000));
-    y.push_back(TraceReader::quantized(r.number(r.field(v, "y", where), where + ".vehicle.y"), 1000));
-    heading.push_back(TraceReader::quantized(r.number(r.field(v, "heading", where), where + ".vehicle.heading"), 1000));
-    speed.push_back(TraceReader::quantized(r.number(r.field(v, "speed", where), where + ".vehicle.speed"), 1000));
+    x.push_back(sim::TraceReader::quantized(r.number(r.field(v, "x", where), where + ".vehicle.x"), 1000));
+    y.push_back(sim::TraceReader::quantized(r.number(r.field(v, "y", where), where + ".vehicle.y"), 1000));
+    heading.push_back(sim::TraceReader::quantized(r.number(r.field(v, "heading", where), where + ".vehicle.heading"), 1000));
+    speed.push_back(sim::TraceReader::quantized(r.number(r.field(v, "speed", where), where + ".vehicle.speed"), 1000));
     action.push_back(action_code(r.field(v, "action", where), r, where + ".vehicle.action"));
     if (step.contains("clearance") && !step["clearance"].is_null()) {
-      clearance.push_back(TraceReader::quantized(r.number(step["clearance"], where + ".clearance"), 1000));
+      clearance.push_back(sim::TraceReader::quantized(r.number(step["clearance"], where + ".clearance"), 1000));
     } else {
       clearance.push_back(nullptr);
     }
@@ -209,8 +146,8 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
         r.array(b, where + ".decision.bounds[]", 3);
         const int a = r.integer(b[0], where + ".decision.bounds[].action");
         if (a < 0 || a > 2) r.fail(where + ".decision.bounds[].action", "value " + std::to_string(a) + " outside [0, 2]");
-        bounds.push_back({a, TraceReader::rounded(r.number(b[1], where + ".decision.bounds[].lower"), 1000),
-                          TraceReader::rounded(r.number(b[2], where + ".decision.bounds[].upper"), 1000)});
+        bounds.push_back({a, sim::TraceReader::rounded(r.number(b[1], where + ".decision.bounds[].lower"), 1000),
+                          sim::TraceReader::rounded(r.number(b[2], where + ".decision.bounds[].upper"), 1000)});
       }
       for (const auto& b : r.array(r.field(d, "beliefs", where + ".decision"), where + ".decision.beliefs")) {
         r.array(b, where + ".decision.beliefs[]", 2);
@@ -218,7 +155,7 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
         for (const auto& q : r.array(b[1], where + ".decision.beliefs[].p", 1)) {
           const double pv = r.number(q, where + ".decision.beliefs[].p");
           if (pv < 0 || pv > 1) r.fail(where + ".decision.beliefs[].p", "value outside [0, 1]");
-          p.push_back(TraceReader::rounded(pv, 1000));
+          p.push_back(sim::TraceReader::rounded(pv, 1000));
         }
         beliefs.push_back({r.integer(b[0], where + ".decision.beliefs[].id"), p});
       }
@@ -231,8 +168,8 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
       r.array(row, pw, 6);
       const int id = r.integer(row[0], pw + ".id");
       if (!seen.insert(id).second) r.fail(pw, "pedestrian " + std::to_string(id) + " listed twice");
-      const long long px = TraceReader::quantized(r.number(row[1], pw + ".x"), 100);
-      const long long py = TraceReader::quantized(r.number(row[2], pw + ".y"), 100);
+      const long long px = sim::TraceReader::quantized(r.number(row[1], pw + ".x"), 100);
+      const long long py = sim::TraceReader::quantized(r.number(row[2], pw + ".y"), 100);
       const int intention = row[5].is_string() ? -1 : r.integer(row[5], pw + ".hidden_intention");
       auto it = open.find(id);
       if (it != open.end() && it->second.last + 1 != k) {  // gone for a while: a new track
@@ -252,8 +189,8 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
       b.dy.push_back(py - b.y_cm);
       b.x_cm = px;
       b.y_cm = py;
-      b.vx.push_back(TraceReader::quantized(r.number(row[3], pw + ".vx"), 100));
-      b.vy.push_back(TraceReader::quantized(r.number(row[4], pw + ".vy"), 100));
+      b.vx.push_back(sim::TraceReader::quantized(r.number(row[3], pw + ".vx"), 100));
+      b.vy.push_back(sim::TraceReader::quantized(r.number(row[4], pw + ".vy"), 100));
       if (intention != b.last_intention) {
         b.intention.push_back({k, intention});
         b.last_intention = intention;
