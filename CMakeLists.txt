@@ -54,6 +54,7 @@ if(PORCA_FUZZ)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(examples)
 add_subdirectory(apps)
 
 if(PORCA_FUZZ)

@@ -103,3 +103,7 @@ target_compile_definitions(extensions_tests PRIVATE
   PORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(extensions_tests porca_toys porca)
 gtest_discover_tests(extensions_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(examples_tests examples/rocksample_test.cpp)
+target_link_libraries(examples_tests PRIVATE porca_rocksample GTest::gtest_main porca_flags)
+gtest_discover_tests(examples_tests DISCOVERY_TIMEOUT 60)

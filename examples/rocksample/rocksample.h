@@ -1,6 +1,7 @@
 // RockSample(n, k) (Smith and Simmons, UAI 2004): the standard POMDP on which DESPOT's published
-// results are reported; used by `porca despot-bench` to validate our solver through the same
-// generic Model interface as the driving POMDP. Not part of the planners.
+// results are reported; `porca despot-bench` runs it to validate our solver through the same
+// generic Model interface as the driving POMDP. An example of a DESPOT model outside the driving
+// problem, not part of the planners.
 //
 // An n x n grid, k rocks at fixed places, each good or bad (hidden, 1/2 each). Actions: N, E, S,
 // W, SAMPLE, CHECK_1..CHECK_k. Rewards: +10 for moving east off the grid (terminal), +10 for
@@ -12,12 +13,15 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "planners/pomdp/despot.h"
 #include "core/rng.h"
 
-namespace porca::cli {
+namespace porca::examples {
 
 class RockSample {
  public:
@@ -65,4 +69,24 @@ class RockSample {
   std::vector<double> mdp_value_;  ///< Empty when the state space is too large (then a sum bound).
 };
 
-}  // namespace porca::cli
+/// An evaluation of DESPOT on RockSample as its papers report it: `runs` episodes from the start,
+/// the rocks drawn from each run's seed, the belief updated exactly, at most `max_steps` moves.
+struct RockSampleEvaluation {
+  int size = 7;
+  int rocks = 8;
+  int runs = 50;
+  int scenarios = 500;        ///< K.
+  double time_per_move = 1.0; ///< s, when trials == 0.
+  long long trials = 0;       ///< Fixed DESPOT trials per move (deterministic); 0: search for time.
+  int threads = 1;
+  std::uint64_t seed = 1;
+  int max_steps = 150;
+};
+
+/// Runs the evaluation: {"problem", "size", "rocks", "runs", "scenarios", "threads",
+/// "mean_discounted_return", "stderr", "ms_per_move", "trials_per_move", "reference_trials_per_move"}.
+/// `on_run` (optional) is told each run's return. Throws InputError for rocks beyond 30 or the cells.
+nlohmann::json evaluate_rocksample(const RockSampleEvaluation& e,
+                                   const std::function<void(int run, double discounted_return)>& on_run = {});
+
+}  // namespace porca::examples
