@@ -2,8 +2,8 @@
 //
 // The k-d tree (agent_kd_tree.h) defines the answer: the max_neighbors nearest agents, ties in
 // its visit order. Whenever there are no ties, that answer is simply "the k nearest, sorted", and
-// a grid finds it with fewer and more predictable steps than the tree's descent (in a 150-agent
-// plaza about a quarter of the tree's instructions). So the grid answers only when the answer is
+// a grid finds it with fewer and more predictable steps than the tree's descent (the profile is
+// in docs/performance-history.md). So the grid answers only when the answer is
 // unique (at least k agents in range and no two of the first k + 1 at exactly the same distance)
 // and says so; otherwise the caller asks the tree. Exact ties are common in lattice-like test
 // crowds and all but absent in a walking crowd.

@@ -16,8 +16,8 @@
 //    simulation.collision_speed, it is a contact, and a collision when the vehicle then moves
 //    toward the pedestrian; once per episode (docs/METRICS.md).
 // The crowd model's neighbour queries use its kd-tree (models/agent_kd_tree.h), rebuilt each
-// step in O(n log n) with a per-agent query cost that does not grow with the crowd (measured by
-// `porca crowd-bench`), and which keeps the reference library's neighbour order.
+// step in O(n log n) with a per-agent query cost that does not grow with the crowd (`porca
+// crowd-bench` measures it), and which keeps the reference library's neighbour order.
 #pragma once
 
 #include <memory>

@@ -26,10 +26,8 @@ class CrowdMemo {
  public:
   /// Slots of the direct-mapped table (a power of two). A slot holds 2 x max pedestrians states
   /// (56 bytes each): 1.1 MB per thread at 20 pedestrians. Fewer slots: more moves made again
-  /// after an eviction; more: fewer, but each answer is read from farther away. Measured before
-  /// the standing crowd (POMDP-Pref-Vel, planner-bench, 200 decisions): 512 slots answer 63 % of
-  /// the lookups, 2048 answer 82 % (compulsory misses are about a tenth) and save more
-  /// instructions, yet were no faster at the median and 20 % slower at the p99 (4.6 MB).
+  /// after an eviction; more: fewer, but each answer is read from farther away, and larger
+  /// tables were no faster (docs/performance-history.md).
   static constexpr std::size_t kSlots = 512;
 
   struct Move {

@@ -72,7 +72,7 @@ struct DespotParams {
   /// Keep every particle's rollout so that a child reached by the same first action continues
   /// it instead of simulating it again (same values to the last bit). Costs a state and
   /// rollout_depth rewards of memory per particle: it pays when a model step costs much more
-  /// than copying a state (the driving POMDP: about 30% fewer steps), not for RockSample.
+  /// than copying a state (the driving POMDP), not for RockSample.
   bool continue_rollouts = false;
   /// With threads > 1, loops over fewer particles than this stay on one thread (an expansion's
   /// step of its node's particles; its rollouts, counted over all its new nodes). Forking costs a

@@ -48,11 +48,10 @@ struct DrivingPomdpParams {
   double collision_reward = -1000.0;  ///< x (v^2 + 0.5).
   /// m, [0, 1]: a pedestrian closer than this to the footprint counts as hit. The world counts a
   /// contact within Box2D's skin (about 0.01 m) at any moment of a step, the POMDP only at the
-  /// step's end, so a margin should stop it planning to brush past people. Measured on the five
-  /// benchmark trials that touched someone (docs/TABLE2.md): 0.02-0.05 m removes some touches,
-  /// not the plaza's (walkers who step into the front), and from 0.03 m the vehicle freezes
-  /// beside people standing 3 cm from its path (none of them moves for a vehicle that stands
-  /// still). Hence 0: larger is safer against standing people and deadlocks dense crowds.
+  /// step's end, so a margin should stop it planning to brush past people; but a vehicle with a
+  /// margin freezes beside people standing just clear of its path (none of them moves for a
+  /// vehicle that stands still; docs/TABLE2.md). Hence 0: larger is safer against standing people
+  /// and deadlocks dense crowds.
   double collision_margin = 0.0;
   double action_penalty = -0.1;   ///< Per ACCELERATE or DECELERATE.
   double discount = 0.95;
@@ -61,14 +60,14 @@ struct DrivingPomdpParams {
   ///    else ACCELERATE to v_max. The planner's policy since its first version (the default).
   ///  - kStopShort: the fastest action after which braking every period still stops stop_margin
   ///    short of the nearest pedestrian ahead in the corridor. It creeps up to people standing in
-  ///    the way, into the range where PORCA pedestrians give way; measured in docs/TABLE2.md.
+  ///    the way, into the range where PORCA pedestrians give way (docs/TABLE2.md).
   enum class RolloutPolicy { kBrakeNear, kStopShort };
   RolloutPolicy rollout_policy = RolloutPolicy::kBrakeNear;
   /// The value after a truncated rollout (the lower bound's tail):
   ///  - kKeepSpeed: the rollout's last speed kept to the goal without incident (the default).
   ///    A rollout that ends braking for someone beside the path is charged that slow speed to
   ///    the goal, which can make waiting out of the braking zone look better than progress
-  ///    (docs/PERFORMANCE.md, trial 38).
+  ///    (docs/performance-history.md, trial 38).
   ///  - kResume: accelerating at once to v_max without incident, the upper bound's value from
   ///    the rollout's end: no charge for a brake that ends with the rollout, none either for
   ///    someone who would still be in the way.
@@ -85,11 +84,9 @@ struct DrivingPomdpParams {
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
   /// Infinity (this struct's default): rollouts use the full model, the exact DESPOT lower bound.
   /// 0 (the POMDP planners' default, pomdp_planner.cpp): only people touching the footprint run
-  /// the model. Trade-off: the smaller, the cheaper the rollouts (1 m made plaza decisions 2.8x
-  /// faster than exact, 0 another 1.2-1.5x) and the more pessimistic they are near people:
-  /// walkers walk into the vehicle, and people standing who began to step aside in the tree stop
-  /// where they are. Measured on the whole table (docs/PERFORMANCE.md): at 0 and at 1 m success
-  /// and collisions agree; at 0 the standing crowd is crossed sooner, as at the paper's budget.
+  /// the model. Trade-off: the smaller, the cheaper the rollouts and the more pessimistic they
+  /// are near people: walkers walk into the vehicle, and people standing who began to step aside
+  /// in the tree stop where they are (docs/performance-history.md has the measurements).
   double rollout_model_range = std::numeric_limits<double>::infinity();
 };
 

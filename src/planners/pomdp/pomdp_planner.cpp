@@ -16,11 +16,8 @@ using core::in;
 /// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
 /// any thread count; `trials=0` searches for time_per_move instead. Rollouts keep their 6 steps;
 /// in them (the lower bound only: the tree keeps the full model) pedestrians walk by Pref-Vel
-/// unless they touch the footprint (rollout_model_range 0). Measured on the whole 300-trial
-/// table against 1 m, the default before: the same success and collision rates, the standing
-/// crowd crossed sooner (its travel time now agrees with the paper's budget's, where 1 m's did
-/// not), the table about a third cheaper (docs/PERFORMANCE.md). Tried and withdrawn before:
-/// 3-step rollouts with 3 m, under which POMDP-Pref-Vel stood still before the stationary crowd.
+/// unless they touch the footprint (rollout_model_range 0). Why these values, and what was tried
+/// and withdrawn: docs/PLANNERS.md and docs/performance-history.md.
 PomdpConfig pomdp_defaults(std::string motion_model) {
   PomdpConfig c;
   c.despot.scenarios = 100;

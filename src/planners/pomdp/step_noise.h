@@ -26,9 +26,8 @@ class StepNoise {
   /// Slots of the direct-mapped table (a power of two). A plaza decision uses about 900 values,
   /// one before a standing crowd (many particles per node, for many levels) several thousand; a
   /// slot holds 2 x max pedestrians + 1 doubles, so at 20 pedestrians the table is 2.7 MB per
-  /// thread. Fewer slots: more values drawn again after an eviction (1024: 17 % of lookups
-  /// miss in the plaza, 26 % before a standing crowd; 8192: 11 % and 12 %, about the share of
-  /// first uses); more: more memory.
+  /// thread. Fewer slots: more values drawn again after an eviction; more: more memory. 8192
+  /// misses about as often as first uses do (docs/performance-history.md has the measurement).
   static constexpr std::size_t kSlots = 8192;
 
   struct Normals {
