@@ -53,6 +53,7 @@ if(PORCA_FUZZ)
   target_link_options(porca_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)  # before the libraries: their install include directory
 add_subdirectory(src)
 add_subdirectory(examples)
 add_subdirectory(apps)
@@ -66,3 +67,23 @@ if(PORCA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cmake --install: the libraries, their headers (include/porca/<layer>/...), the porca binary and
+# porcaConfig.cmake, so that an outside project can find_package(porca) (tests/install/).
+include(CMakePackageConfigHelpers)
+set(PORCA_LIBRARIES porca_core porca_models porca_sim porca_planners porca_data porca_viz porca_bench)
+foreach(lib ${PORCA_LIBRARIES})
+  string(REPLACE "porca_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
+endforeach()
+install(TARGETS ${PORCA_LIBRARIES} porca_flags EXPORT porcaTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS porca RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/porca FILES_MATCHING PATTERN "*.h")
+install(EXPORT porcaTargets NAMESPACE porca:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/porca)
+configure_package_config_file(cmake/porcaConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/porcaConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/porca)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/porcaConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/porcaConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/porcaConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/porca)

@@ -107,3 +107,8 @@ gtest_discover_tests(extensions_tests DISCOVERY_TIMEOUT 60)
 add_executable(examples_tests examples/rocksample_test.cpp)
 target_link_libraries(examples_tests PRIVATE porca_rocksample GTest::gtest_main porca_flags)
 gtest_discover_tests(examples_tests DISCOVERY_TIMEOUT 60)
+
+# cmake --install and find_package(porca) from an outside project (tests/install/).
+add_test(NAME Install.AnOutsideProjectFindsAndLinksPorca
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.AnOutsideProjectFindsAndLinksPorca PROPERTIES TIMEOUT 600)

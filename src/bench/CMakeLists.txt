@@ -3,7 +3,7 @@
 # regression check and the generated docs.
 add_library(porca_bench STATIC belief_eval.cpp bench.cpp directory_lock.cpp field_docs.cpp mpi_runner.cpp plan.cpp
   store.cpp planner_bench.cpp regression.cpp sweep.cpp summary.cpp)
-target_include_directories(porca_bench PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(porca_bench PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/porca>)
 target_compile_definitions(porca_bench PRIVATE PORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(porca_bench PUBLIC porca_planners porca_data porca_viz OpenMP::OpenMP_CXX PRIVATE porca_flags)
 
