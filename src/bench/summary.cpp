@@ -95,6 +95,17 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
         row[outer][inner] = aggregate(m->how, values);
       }
     }
+    // The planner's own statistics (planner_stats in trial records): each one's mean over the
+    // trials that report it, whatever the planner calls them.
+    std::vector<std::pair<std::string, std::vector<double>>> stats;
+    for (const auto* r : g) {
+      for (const auto& [name, value] : r->planner_stats) {
+        auto it = std::find_if(stats.begin(), stats.end(), [&](const auto& s) { return s.first == name; });
+        if (it == stats.end()) it = stats.insert(stats.end(), {name, {}});
+        it->second.push_back(value);
+      }
+    }
+    for (const auto& [name, values] : stats) row["planner_stats"][name] = core::mean_interval(values).mean;
     rows.push_back(row);
   }
   return {{"rows", rows}};

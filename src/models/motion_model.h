@@ -9,6 +9,7 @@
 // the caller with its own random stream.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string_view>
 #include <utility>
@@ -66,23 +67,38 @@ struct NeighborIndex {
   const AgentGrid* grid = nullptr;       ///< Optional: answers when the answer is unique.
 };
 
-/// Mutable memory a model uses during a step. Owned by the caller (a trial, a POMDP search);
-/// keeps the neighbour tree's permutation from step to step.
-struct ModelWorkspace {
+/// What a model keeps between its steps in a caller's workspace: each model its own type
+/// (OrcaScratch, SocialForceScratch), made on first use by ModelWorkspace::scratch<T>().
+struct ModelScratch {
+  virtual ~ModelScratch() = default;
+};
+
+/// Mutable memory a model uses during a step. Owned by the caller (a trial, a POMDP search), one
+/// per thread; it keeps the model's scratch (a neighbour tree's permutation, say) from step to
+/// step.
+class ModelWorkspace {
+ public:
   /// Threads used inside one step (>= 1). Only worth it for crowds of hundreds; leave at 1 when
   /// the caller already runs in parallel (trials, particles).
   int threads = 1;
-  AgentKdTree tree;
-  AgentGrid grid;  ///< Answers neighbour queries whose answer is unique; the tree the rest.
-  std::vector<Vec2> positions;
-  std::vector<ThreadScratch> per_thread;
+  /// Phase one's output for step_crowd (the caller's, not the model's).
   std::vector<AgentUpdate> updates;
-  /// Per agent, its neighbours of the previous step (max_neighbors slots each, -1 = none). Their
-  /// farthest present distance bounds the search range (see AgentKdTree::query): a speed-up
-  /// only, the results never depend on it.
-  std::vector<int> previous_neighbors;
-  /// The crowd's vehicles, resolved once per step (indexed like CrowdView::vehicles).
-  std::vector<VehicleShape> vehicle_shapes;
+
+  /// The scratch of type T, made empty the first time it is asked for, or when the workspace
+  /// held another model's (one workspace serves one model at a time).
+  template <class T>
+  T& scratch() {
+    static const char tag = 0;  // one address per type: no RTTI in the step's path
+    if (scratch_type_ != &tag) {
+      scratch_ = std::make_unique<T>();
+      scratch_type_ = &tag;
+    }
+    return static_cast<T&>(*scratch_);
+  }
+
+ private:
+  std::unique_ptr<ModelScratch> scratch_;
+  const char* scratch_type_ = nullptr;
 };
 
 class MotionModel {

@@ -175,43 +175,44 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
     }
     return;
   }
-  ws.positions.resize(n);
-  for (std::size_t i = 0; i < n; ++i) ws.positions[i] = crowd.agents[i].position;
-  ws.tree.build(ws.positions);
+  OrcaScratch& sc = ws.scratch<OrcaScratch>();
+  sc.positions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) sc.positions[i] = crowd.agents[i].position;
+  sc.tree.build(sc.positions);
 
   const int threads = std::max(1, ws.threads);
-  if (ws.per_thread.size() < static_cast<std::size_t>(threads)) {
-    ws.per_thread.resize(static_cast<std::size_t>(threads));
+  if (sc.per_thread.size() < static_cast<std::size_t>(threads)) {
+    sc.per_thread.resize(static_cast<std::size_t>(threads));
   }
   const auto slots = static_cast<std::size_t>(std::max(0, params_.max_neighbors));
-  if (ws.previous_neighbors.size() != n * slots) ws.previous_neighbors.assign(n * slots, -1);
+  if (sc.previous_neighbors.size() != n * slots) sc.previous_neighbors.assign(n * slots, -1);
   // The grid serves agents that had max_neighbors neighbours last step (they bring a range).
   // Small crowds (a POMDP's) are one scan of the tree's items, and in sparse ones few agents
   // have a full list: build it only where most will use it.
-  NeighborIndex index{ws.tree};
+  NeighborIndex index{sc.tree};
   if (n > 2 * static_cast<std::size_t>(AgentKdTree::kMaxLeafSize) && slots > 0) {
     std::size_t with_range = 0;
-    for (std::size_t i = 0; i < n; ++i) with_range += ws.previous_neighbors[i * slots] >= 0;
+    for (std::size_t i = 0; i < n; ++i) with_range += sc.previous_neighbors[i * slots] >= 0;
     if (2 * with_range >= n) {
-      ws.grid.build(ws.positions, kGridCell);
-      index.grid = &ws.grid;
+      sc.grid.build(sc.positions, kGridCell);
+      index.grid = &sc.grid;
     }
   }
-  ws.vehicle_shapes.clear();
-  for (const VehicleAgent& v : crowd.vehicles) ws.vehicle_shapes.emplace_back(v);
-  const std::span<const VehicleShape> shapes = ws.vehicle_shapes;
-  const auto previous = [&ws, slots](std::size_t i) {
-    return std::span<int>(ws.previous_neighbors).subspan(i * slots, slots);
+  sc.vehicle_shapes.clear();
+  for (const VehicleAgent& v : crowd.vehicles) sc.vehicle_shapes.emplace_back(v);
+  const std::span<const VehicleShape> shapes = sc.vehicle_shapes;
+  const auto previous = [&sc, slots](std::size_t i) {
+    return std::span<int>(sc.previous_neighbors).subspan(i * slots, slots);
   };
   if (threads == 1) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = update_agent(crowd, shapes, i, dt, index, previous(i), ws.per_thread[0]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = update_agent(crowd, shapes, i, dt, index, previous(i), sc.per_thread[0]);
     return;
   }
   // Each agent's result depends only on the snapshot, so any split over threads gives the same
   // numbers.
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    ThreadScratch& scratch = ws.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
+    ThreadScratch& scratch = sc.per_thread[static_cast<std::size_t>(omp_get_thread_num())];
     const auto k = static_cast<std::size_t>(i);
     out[k] = update_agent(crowd, shapes, k, dt, index, previous(k), scratch);
   }

@@ -14,6 +14,20 @@
 
 namespace porca::models {
 
+/// What ORCA and PORCA keep in a workspace between steps.
+struct OrcaScratch final : ModelScratch {
+  AgentKdTree tree;
+  AgentGrid grid;  ///< Answers neighbour queries whose answer is unique; the tree the rest.
+  std::vector<Vec2> positions;
+  std::vector<ThreadScratch> per_thread;
+  /// Per agent, its neighbours of the previous step (max_neighbors slots each, -1 = none). Their
+  /// farthest present distance bounds the search range (see AgentKdTree::query): a speed-up
+  /// only, the results never depend on it.
+  std::vector<int> previous_neighbors;
+  /// The crowd's vehicles, resolved once per step (indexed like CrowdView::vehicles).
+  std::vector<VehicleShape> vehicle_shapes;
+};
+
 class Orca : public MotionModel {
  public:
   explicit Orca(const OrcaParams& params = {}) : params_(params) {}

@@ -111,13 +111,13 @@ void SocialForce::keep_off_vehicle(const Agent& a, const VehicleShape& shape, do
 void SocialForce::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out,
                           ModelWorkspace& ws) const {
   const std::size_t n = crowd.agents.size();
-  ws.positions.resize(n);
-  for (std::size_t i = 0; i < n; ++i) ws.positions[i] = crowd.agents[i].position;
-  ws.tree.build(ws.positions);
-  if (ws.per_thread.empty()) ws.per_thread.resize(1);
-  ThreadScratch& scratch = ws.per_thread[0];
-  ws.vehicle_shapes.clear();
-  for (const VehicleAgent& v : crowd.vehicles) ws.vehicle_shapes.emplace_back(v);
+  SocialForceScratch& sc = ws.scratch<SocialForceScratch>();
+  sc.positions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) sc.positions[i] = crowd.agents[i].position;
+  sc.tree.build(sc.positions);
+  ThreadScratch& scratch = sc.thread;
+  sc.vehicle_shapes.clear();
+  for (const VehicleAgent& v : crowd.vehicles) sc.vehicle_shapes.emplace_back(v);
 
   const double tau = params_.relaxation_time;
   const double decay = std::exp(-dt / tau);
@@ -129,14 +129,14 @@ void SocialForce::compute(const CrowdView& crowd, double dt, std::span<AgentUpda
     }
     Vec2 force = Vec2::Zero();
     scratch.neighbors.entries.clear();
-    ws.tree.query(a.position, static_cast<int>(i), sqr(params_.neighbor_dist), params_.max_neighbors,
+    sc.tree.query(a.position, static_cast<int>(i), sqr(params_.neighbor_dist), params_.max_neighbors,
                   scratch.neighbors);
     for (const auto& entry : scratch.neighbors.entries) {
       const Agent& b = crowd.agents[static_cast<std::size_t>(entry.index)];
       force += interaction(a.position, a.velocity, b.position, b.velocity, std::sqrt(entry.dist_sq));
     }
     for (std::size_t k = 0; k < crowd.vehicles.size(); ++k) {
-      force += vehicle_force(a, ws.vehicle_shapes[k], crowd.vehicles[k].velocity);
+      force += vehicle_force(a, sc.vehicle_shapes[k], crowd.vehicles[k].velocity);
     }
     if (crowd.obstacles && !crowd.obstacles->empty()) force += wall_force(a, *crowd.obstacles, scratch);
 
@@ -144,7 +144,7 @@ void SocialForce::compute(const CrowdView& crowd, double dt, std::span<AgentUpda
     Vec2 v = target + (a.velocity - target) * decay;
     if (abs_sq(v) > sqr(a.max_speed)) v = normalized(v) * a.max_speed;
     if (crowd.obstacles && !crowd.obstacles->empty()) keep_off_walls(a, *crowd.obstacles, dt, v, scratch);
-    for (const VehicleShape& shape : ws.vehicle_shapes) keep_off_vehicle(a, shape, dt, v);
+    for (const VehicleShape& shape : sc.vehicle_shapes) keep_off_vehicle(a, shape, dt, v);
     out[i] = {v, a.patience, true};
   }
 }

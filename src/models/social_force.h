@@ -31,6 +31,14 @@
 
 namespace porca::models {
 
+/// What the social force crowd keeps in a workspace between steps.
+struct SocialForceScratch final : ModelScratch {
+  AgentKdTree tree;
+  std::vector<Vec2> positions;
+  ThreadScratch thread;
+  std::vector<VehicleShape> vehicle_shapes;  ///< The crowd's vehicles, resolved once per step.
+};
+
 class SocialForce final : public MotionModel {
  public:
   explicit SocialForce(const SocialForceParams& params = {}) : params_(params) {}

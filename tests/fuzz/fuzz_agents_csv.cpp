@@ -1,5 +1,7 @@
 // The agents CSV of `porca crowd`, then one crowd step of what it accepts.
+#include <memory>
 #include "fuzz_util.h"
+
 #include "models/porca.h"
 #include "models/motion_model.h"
 #include "sim/crowd_file.h"
