@@ -35,6 +35,11 @@ endif()
 add_library(porca_flags INTERFACE)
 target_compile_options(porca_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off
   $<$<BOOL:${PORCA_WERROR}>:-Werror>)
+# GCC 12's -Wrestrict reports std::string's own inlined operator+("literal", string&&) wherever a
+# unity batch happens to inline it (GCC bug 105329, a false positive; clang has no such warning).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(porca_flags INTERFACE -Wno-restrict)
+endif()
 if(PORCA_SANITIZE)
   target_compile_options(porca_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)

@@ -6,6 +6,7 @@
 
 #include "bench/belief_eval.h"
 #include "commands.h"
+#include "core/output_file.h"
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
 
@@ -29,7 +30,7 @@ void add_belief_commands(CLI::App& app) {
   b->callback([c, out, force] {
     if (!out->empty()) prepare_output_file(*out, *force, "--out");
     const auto result = bench::evaluate_belief(*c);
-    if (!out->empty()) write_file_atomically(*out, result.dump(2) + "\n");
+    if (!out->empty()) write_file_atomically(*out, result.dump(2) + "\n", *force ? Replace::kAllowed : Replace::kNever);
     std::cout << result.dump() << "\n";
   });
 }

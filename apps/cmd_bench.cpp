@@ -138,13 +138,18 @@ void add_bench_commands(CLI::App& app) {
     }
   });
 
-  auto pd = std::make_shared<std::pair<std::string, std::string>>();
+  struct PlotOptions {
+    std::string dir, out;
+    bool force = false;
+  };
+  auto pd = std::make_shared<PlotOptions>();
   CLI::App* pl = app.add_subcommand("plot", "Draw a bench directory's summary as SVG, one file per metric");
-  pl->add_option("dir", pd->first, "A porca bench output directory")->required();
-  pl->add_option("--out", pd->second, "Where to write the SVGs (default DIR/plots)");
+  pl->add_option("dir", pd->dir, "A porca bench output directory")->required();
+  pl->add_option("--out", pd->out, "Where to write the SVGs (default DIR/plots)");
+  pl->add_flag("--force", pd->force, "Overwrite SVGs that exist");
   pl->callback([pd] {
-    const std::string file = (std::filesystem::path(pd->first) / "summary.json").string();
-    viz::plot_summary(read_json_file(file), pd->second.empty() ? pd->first + "/plots" : pd->second, file);
+    const std::string file = (std::filesystem::path(pd->dir) / "summary.json").string();
+    viz::plot_summary(read_json_file(file), pd->out.empty() ? pd->dir + "/plots" : pd->out, file, pd->force);
   });
 
   auto cr = std::make_shared<std::pair<std::string, std::string>>();

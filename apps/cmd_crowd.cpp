@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "core/output_file.h"
 #include "sim/model_spec.h"
 #include "models/preferred_velocity.h"
 #include "sim/crowd_file.h"
@@ -55,7 +56,7 @@ void run_crowd(const CrowdOptions& o) {
     sim.step();
     sim.append_rows(k, csv);
   }
-  write_file_atomically(o.out, csv);
+  write_file_atomically(o.out, csv, o.force ? Replace::kAllowed : Replace::kNever);
 }
 
 struct BenchOptions {

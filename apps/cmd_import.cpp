@@ -5,6 +5,7 @@
 
 #include "data/import.h"
 #include "commands.h"
+#include "core/output_file.h"
 #include "sim/crowd_file.h"
 
 namespace porca::cli {
@@ -39,7 +40,7 @@ void add_import_commands(CLI::App& app) {
     if (*duration) cfg.duration = o->duration;
     prepare_output_file(o->out, o->force, "--out");
     const auto scenario = data::import_scenario(cfg);
-    write_file_atomically(o->out, scenario.dump() + "\n");
+    write_file_atomically(o->out, scenario.dump() + "\n", o->force ? Replace::kAllowed : Replace::kNever);
     const auto& src = scenario["recording"]["source"];
     std::cerr << "porca import: " << o->out << ": " << src["people"] << " people (" << src["dropped_people"]
               << " dropped), " << scenario["recording"]["vehicles"].size() << " other moving vehicles, human drive "

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "core/output_file.h"
 #include "planners/path/hybrid_astar.h"
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
@@ -53,7 +54,7 @@ void run_path(const PathOptions& o) {
       file["points"].push_back({p.position.x(), p.position.y()});
       file["headings"].push_back(p.heading);
     }
-    write_file_atomically(o.out, file.dump() + "\n");
+    write_file_atomically(o.out, file.dump() + "\n", o.force ? Replace::kAllowed : Replace::kNever);
   }
   std::cout << line.dump() << "\n";
 }

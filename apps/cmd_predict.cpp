@@ -10,6 +10,7 @@
 #include "data/predict.h"
 #include "data/trajectories.h"
 #include "commands.h"
+#include "core/output_file.h"
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
 
@@ -72,8 +73,8 @@ void run_predict(const PredictOptions& o) {
     std::cout << result.dump() << "\n";
     return;
   }
-  write_file_atomically(o.out, result.dump(2) + "\n");
-  write_file_atomically(csv.string(), data::predict_csv(result));
+  write_file_atomically(o.out, result.dump(2) + "\n", o.force ? Replace::kAllowed : Replace::kNever);
+  write_file_atomically(csv.string(), data::predict_csv(result), o.force ? Replace::kAllowed : Replace::kNever);
   nlohmann::json line = {{"datasets", sets.size()}, {"windows", windows}, {"models", p.models}, {"wall_time_s", s}, {"out", o.out}};
   std::cout << line.dump() << "\n";
 }

@@ -9,6 +9,7 @@
 #include "viz/render.h"
 #include "viz/replay.h"
 #include "commands.h"
+#include "core/output_file.h"
 #include "sim/crowd_file.h"
 #include "core/json_reader.h"
 
@@ -29,7 +30,8 @@ void render(const RenderOptions& o) {
   const auto trace = read_json_file(o.trace);
   nlohmann::json overlay;
   if (!o.path.empty()) overlay = read_json_file(o.path);
-  write_file_atomically(o.out, viz::render_trace_svg(trace, o.style, o.path.empty() ? nullptr : &overlay, o.trace));
+  write_file_atomically(o.out, viz::render_trace_svg(trace, o.style, o.path.empty() ? nullptr : &overlay, o.trace),
+                        o.force ? Replace::kAllowed : Replace::kNever);
 }
 
 struct ReplayOptions {
@@ -42,7 +44,7 @@ void replay(const ReplayOptions& o) {
   prepare_output_file(o.out, o.force, "-o");
   std::vector<viz::ReplayTrace> traces;
   for (const auto& file : o.traces) traces.push_back({read_json_file(file), file});
-  write_file_atomically(o.out, viz::replay_html(traces));
+  write_file_atomically(o.out, viz::replay_html(traces), o.force ? Replace::kAllowed : Replace::kNever);
 }
 
 }  // namespace

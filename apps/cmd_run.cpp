@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "core/output_file.h"
 #include "sim/model_spec.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
@@ -73,7 +74,7 @@ void run_one(const RunOptions& o) {
   std::string trace;
   const auto result =
       planners::run_named_trial(scenario, o.planner, params, seed, o.trace.empty() ? nullptr : &trace);
-  if (!o.trace.empty()) write_file_atomically(o.trace, trace);
+  if (!o.trace.empty()) write_file_atomically(o.trace, trace, o.force ? Replace::kAllowed : Replace::kNever);
   std::cout << result.to_json().dump() << "\n";
 }
 

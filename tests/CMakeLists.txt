@@ -58,7 +58,7 @@ target_compile_options(bench_tests PRIVATE -Wno-restrict)
 gtest_discover_tests(bench_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(cli_tests cli/crowd_cli_test.cpp cli/run_cli_test.cpp cli/bench_cli_test.cpp
-  cli/hostile_input_test.cpp
+  cli/hostile_input_test.cpp cli/storage_input_test.cpp
   cli/cli_test_util.cpp)
 target_link_libraries(cli_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
 target_compile_definitions(cli_tests PRIVATE

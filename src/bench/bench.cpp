@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
+#include "core/input_file.h"
 #include "core/rng.h"
 #include "core/text_format.h"
 #include "sim/scenario.h"
@@ -148,8 +150,10 @@ std::vector<Job> pending(const BenchPlan& plan, const TrialStore& store, int pha
 void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const MatchedValues& matched, int threads,
                TrialStore& store, Progress& progress) {
   std::string error;
+  std::atomic<bool> failed{false};  // after a failure, no new trial starts (a full disk would waste them all)
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (failed.load(std::memory_order_relaxed)) continue;
     const Job& job = jobs[k];
     const std::string& name = plan.scenarios()[job.scenario]->name;
     try {
@@ -158,6 +162,7 @@ void run_local(const BenchPlan& plan, const std::vector<Job>& jobs, const Matche
 #pragma omp critical(porca_bench_progress)
       progress.tick();
     } catch (const std::exception& e) {
+      failed.store(true, std::memory_order_relaxed);
 #pragma omp critical(porca_bench_progress)
       if (error.empty()) error = name + "/" + job.planner + " trial " + std::to_string(job.trial) + ": " + e.what();
     }
@@ -181,7 +186,12 @@ void execute(const BenchPlan& plan, const std::vector<Job>& jobs, const MatchedV
   } catch (const InputError& e) {
     manifest["status"] = "failed";
     manifest["error"] = e.what();
-    store.write_manifest(manifest);
+    try {
+      store.write_manifest(manifest);
+    } catch (const InputError&) {
+      // The disk that failed the trials may fail this too: the first error is the one to report,
+      // and the manifest left says "running", never "complete".
+    }
     throw;
   }
 }
@@ -242,7 +252,10 @@ nlohmann::json run_bench(const BenchConfig& c) {
   }
   nlohmann::json config = plan.config();
   if (shard.active()) config["shard"] = shard.text();
-  TrialStore store(c.out, config, c.resume);
+  TrialStore store(c.out, config, c.resume, "--out",
+                   [&plan](const nlohmann::json& j, const sim::TrialResult& r, const std::string& where) {
+                     plan.check_record(j, r, where);
+                   });
   const int threads = c.mpi ? 1 : (c.threads > 0 ? c.threads : omp_get_max_threads());
   nlohmann::json manifest = base_manifest(plan, config, threads, c.mpi ? session.size() : 0);
   store.write_manifest(manifest);
@@ -268,6 +281,7 @@ nlohmann::json run_bench(const BenchConfig& c) {
 nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool show_progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (dirs.empty()) throw InputError("porca merge: give the shard directories");
+  for (const auto& d : dirs) require_utf8(d, "porca merge: shard directory");
   // Every shard: a complete shard of one plan.
   nlohmann::json config;
   std::string hash;
@@ -332,7 +346,8 @@ nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::str
   std::set<std::size_t> seen;
   for (const auto& [k, d] : by_k) {
     const Shard s{k, n};
-    std::ifstream in(fs::path(d) / "trials.jsonl");
+    std::istringstream in(read_input_file((fs::path(d) / "trials.jsonl").string(), kMaxTrialsFileBytes,
+                                          "a shard's trials.jsonl"));
     std::string line;
     long long number = 0;
     while (std::getline(in, line)) {
@@ -346,6 +361,7 @@ nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::str
       } catch (const std::exception&) {
         throw InputError(where + ": not a trial record");
       }
+      plan.check_record(j, r, where);
       const auto key = std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>());
       const auto it = index.find(key);
       if (it == index.end() || !s.owns(it->second)) throw InputError(where + ": a trial this shard does not own");

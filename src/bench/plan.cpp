@@ -142,6 +142,26 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
   }
 }
 
+void BenchPlan::check_record(const nlohmann::json& j, const sim::TrialResult& r, const std::string& where) const {
+  const auto scenario = std::find_if(scenarios_.begin(), scenarios_.end(),
+                                     [&](const sim::ScenarioPtr& s) { return s->name == r.scenario; });
+  if (scenario == scenarios_.end()) throw InputError(where + ": scenario '" + r.scenario + "' is not in this run");
+  if (std::find(planners_.begin(), planners_.end(), r.planner) == planners_.end()) {
+    throw InputError(where + ": planner '" + r.planner + "' is not in this run");
+  }
+  if (!j.contains("trial") || !j["trial"].is_number_integer()) throw InputError(where + ": no trial index");
+  const long long trial = j["trial"].get<long long>();
+  if (trial < 0 || trial >= trials_) {
+    throw InputError(where + ": trial " + std::to_string(trial) + " is not in this run (trials 0-" +
+                     std::to_string(trials_ - 1) + ")");
+  }
+  const std::uint64_t seed = trial_seed(seed_, r.scenario, static_cast<std::uint64_t>(trial));
+  if (r.seed != seed) {
+    throw InputError(where + ": seed " + std::to_string(r.seed) + " is not trial " + std::to_string(trial) +
+                     "'s in this run (" + std::to_string(seed) + "): a record of another run");
+  }
+}
+
 bool BenchPlan::is_matched(const std::string& planner) const {
   return std::find(matched_.begin(), matched_.end(), planner) != matched_.end();
 }

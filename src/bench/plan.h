@@ -58,6 +58,11 @@ class BenchPlan {
   std::vector<Job> jobs(int phase) const;
   long long total_jobs() const;
 
+  /// Throws InputError naming `where` unless the trial record `j` belongs to this plan: its
+  /// scenario and planner in the run, its trial index in range, its seed the one the plan gives
+  /// that trial (a line of another run, say with another --seed, is refused, not kept).
+  void check_record(const nlohmann::json& j, const sim::TrialResult& r, const std::string& where) const;
+
   /// Runs one job: the trials.jsonl line (no newline) and the result. `matched`: the value of
   /// the job's matched parameter, when its planner has one in this run (from matched_values()).
   std::pair<std::string, sim::TrialResult> run_job(const Job& job, std::optional<double> matched = {}) const;

@@ -1,16 +1,22 @@
 #include "bench/store.h"
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
+#include "core/json_reader.h"
+#include "core/input_file.h"
+#include "core/output_file.h"
 
 namespace porca::bench {
 
 namespace fs = std::filesystem;
 
-TrialStore::TrialStore(const std::string& dir, const nlohmann::json& config, bool resume, const std::string& flag)
+TrialStore::TrialStore(const std::string& dir, const nlohmann::json& config, bool resume, const std::string& flag,
+                       const RecordCheck& check)
     : dir_(dir) {
   std::error_code ec;
   const fs::path manifest_path = fs::path(dir) / "manifest.json";
@@ -29,27 +35,34 @@ TrialStore::TrialStore(const std::string& dir, const nlohmann::json& config, boo
   if (resume) {
     nlohmann::json old;
     try {
-      std::ifstream in(manifest_path);
-      old = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      throw InputError("--resume: " + manifest_path.string() + " is not valid JSON");
+      old = read_json_file(manifest_path.string());
+    } catch (const InputError& e) {
+      throw InputError(std::string("--resume: ") + e.what());
     }
     if (!old.is_object() || !old.contains("config") || old["config"] != config) {
       throw InputError("--resume: " + manifest_path.string() +
                        " was written for another configuration (scenarios, planners, trials, seed "
                        "or params differ); use a new --out");
     }
-    std::ifstream in(trials_path);
+    std::istringstream in(fs::exists(trials_path, ec)
+                              ? read_input_file(trials_path.string(), kMaxTrialsFileBytes, "a trials.jsonl file")
+                              : std::string());
     std::string line;
+    long long number = 0;
     while (std::getline(in, line)) {
+      ++number;
+      nlohmann::json j;
+      sim::TrialResult r;
       try {
-        const auto j = nlohmann::json::parse(line);
-        const auto r = sim::TrialResult::from_json(j);
-        if (done_.emplace(std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>()), r).second) {
-          kept.push_back(line);
-        }
+        j = nlohmann::json::parse(line);
+        r = sim::TrialResult::from_json(j);
+        (void)j.at("trial").get<long long>();
       } catch (const std::exception&) {
-        // A line cut by a kill: that trial runs again.
+        continue;  // a line cut by a kill or a full disk: that trial runs again
+      }
+      if (check) check(j, r, trials_path.string() + ":" + std::to_string(number));
+      if (done_.emplace(std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>()), r).second) {
+        kept.push_back(line);
       }
     }
   } else if (!directory_is_empty(dir)) {  // filled between the check and the lock
@@ -66,8 +79,9 @@ TrialStore::TrialStore(const std::string& dir, const nlohmann::json& config, boo
   std::string text;
   for (const auto& l : kept) text += l + "\n";
   write_file_atomically(trials_path.string(), text);
-  out_ = std::fopen(trials_path.string().c_str(), "a");
-  if (!out_) throw InputError(trials_path.string() + ": cannot open for appending");
+  trials_path_ = trials_path.string();
+  out_ = std::fopen(trials_path_.c_str(), "a");
+  if (!out_) throw InputError(trials_path_ + ": cannot open for appending: " + os_error(errno));
 }
 
 TrialStore::~TrialStore() {
@@ -83,10 +97,18 @@ const sim::TrialResult* TrialStore::find(const std::string& scenario, const std:
 void TrialStore::add(const std::string& line, const std::string& scenario, const std::string& planner, long long trial,
                      const sim::TrialResult& r) {
   std::lock_guard<std::mutex> g(mutex_);
-  if (!done_.emplace(std::make_tuple(scenario, planner, trial), r).second) return;  // a duplicate is not written twice
-  std::fwrite(line.data(), 1, line.size(), out_);
-  std::fputc('\n', out_);
-  std::fflush(out_);
+  if (!failure_.empty()) throw InputError(failure_);
+  const auto key = std::make_tuple(scenario, planner, trial);
+  if (done_.count(key)) return;  // a duplicate is not written twice
+  errno = 0;
+  const bool written = std::fwrite(line.data(), 1, line.size(), out_) == line.size() &&
+                       std::fputc('\n', out_) != EOF && std::fflush(out_) == 0;
+  if (!written) {
+    failure_ = trials_path_ + ": appending a trial failed: " + os_error(errno ? errno : EIO) +
+               "; the trials before it are kept (--resume continues once there is room)";
+    throw InputError(failure_);
+  }
+  done_.emplace(key, r);
 }
 
 void TrialStore::write_manifest(const nlohmann::json& manifest) const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -22,16 +23,23 @@ namespace porca::bench {
 
 class TrialStore {
  public:
+  /// Checks that a kept record belongs to the plan (BenchPlan::check_record); throws InputError.
+  using RecordCheck = std::function<void(const nlohmann::json& record, const sim::TrialResult& r, const std::string& where)>;
+
   /// Opens (creating) `dir` for a plan with `config`; with `resume`, the manifest must be the
-  /// same plan's and finished trials are kept. Throws InputError naming `flag` and the problem.
-  TrialStore(const std::string& dir, const nlohmann::json& config, bool resume, const std::string& flag = "--out");
+  /// same plan's and finished trials are kept, each checked by `check`. Throws InputError naming
+  /// `flag` and the problem.
+  TrialStore(const std::string& dir, const nlohmann::json& config, bool resume, const std::string& flag = "--out",
+             const RecordCheck& check = {});
   ~TrialStore();
   TrialStore(const TrialStore&) = delete;
   TrialStore& operator=(const TrialStore&) = delete;
 
   const sim::TrialResult* find(const std::string& scenario, const std::string& planner, long long trial) const;
   std::size_t size() const { return done_.size(); }
-  /// Appends one trials.jsonl line (flushed) and keeps its result.
+  /// Appends one trials.jsonl line (flushed) and keeps its result. A write that fails (a full
+  /// disk) throws InputError naming the file and the OS error, keeps nothing, and makes every
+  /// later add() throw too: the run stops with what is on disk, which --resume continues.
   void add(const std::string& line, const std::string& scenario, const std::string& planner, long long trial,
            const sim::TrialResult& r);
   /// Writes manifest.json atomically.
@@ -45,6 +53,8 @@ class TrialStore {
   std::unique_ptr<DirectoryLock> lock_;
   std::map<std::tuple<std::string, std::string, long long>, sim::TrialResult> done_;
   std::FILE* out_ = nullptr;
+  std::string trials_path_;
+  std::string failure_;  ///< Set by the first failed append.
   mutable std::mutex mutex_;
 };
 

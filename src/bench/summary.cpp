@@ -99,10 +99,10 @@ nlohmann::json summarize(const std::vector<sim::TrialResult>& results,
     // trials that report it, whatever the planner calls them.
     std::vector<std::pair<std::string, std::vector<double>>> stats;
     for (const auto* r : g) {
-      for (const auto& [name, value] : r->planner_stats) {
-        auto it = std::find_if(stats.begin(), stats.end(), [&](const auto& s) { return s.first == name; });
-        if (it == stats.end()) it = stats.insert(stats.end(), {name, {}});
-        it->second.push_back(value);
+      for (const auto& stat : r->planner_stats) {
+        auto it = std::find_if(stats.begin(), stats.end(), [&](const auto& s) { return s.first == stat.first; });
+        if (it == stats.end()) it = stats.insert(stats.end(), {stat.first, {}});
+        it->second.push_back(stat.second);
       }
     }
     for (const auto& [name, values] : stats) row["planner_stats"][name] = core::mean_interval(values).mean;

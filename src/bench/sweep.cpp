@@ -14,6 +14,7 @@
 #include "planners/trial_setup.h"
 #include "sim/crowd_file.h"
 #include "core/input_error.h"
+#include "core/json_reader.h"
 #include "sim/scenario_settings.h"
 
 namespace porca::bench {
@@ -138,6 +139,21 @@ nlohmann::json run_sweep(const SweepConfig& c) {
   sweep["axes"] = nlohmann::json::array();
   for (const auto& a : axes) {
     sweep["axes"].push_back({{"name", a.name}, {"kind", a.scenario_field ? "set" : "param"}, {"values", a.values}});
+  }
+  // The grid is the sweep's identity: a resume with other values, axes, planners or trials would
+  // drop or mix rows, so it is refused, as bench refuses a resume of another plan.
+  const fs::path request_file = fs::path(c.out) / "sweep_request.json";
+  if (c.resume && fs::exists(request_file, ec)) {
+    const nlohmann::json old = read_json_file(request_file.string());
+    if (old != sweep) {
+      throw InputError("--resume: " + request_file.string() +
+                       " was written for another sweep (scenario, planners, trials, seed, fixed values or axes "
+                       "differ); use a new --out");
+    }
+  } else if (c.resume && !directory_is_empty(c.out)) {
+    throw InputError("--resume: " + c.out + " holds no sweep_request.json (not a sweep directory of this porca)");
+  } else {
+    write_file_atomically(request_file.string(), sweep.dump(2) + "\n");
   }
   sweep["rows"] = nlohmann::json::array();
   for (std::size_t k = 0; k < combos.size(); ++k) {

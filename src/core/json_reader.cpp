@@ -1,22 +1,38 @@
 #include "core/json_reader.h"
 
 #include <cmath>
+#include <set>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
 #include "core/text_format.h"
 
 namespace porca {
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& name) {
+  // The parser would end the document at a NUL byte and ignore what follows: the whole file must
+  // be the document.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw InputError(name + ": a NUL byte at offset " + std::to_string(nul) + " (not a JSON text file)");
+  }
   try {
     // The depth limit keeps every later walk over the document (and its error messages) from
-    // recursing without bound on a hostile file.
-    return nlohmann::json::parse(text, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    // recursing without bound on a hostile file. Each object's keys are checked for repeats: the
+    // last of two would silently win.
+    std::vector<std::set<std::string>> keys;
+    return nlohmann::json::parse(text, [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
       if (depth > kMaxJsonDepth) {
         throw InputError(name + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
                          " levels (no porca file needs more than a few)");
+      }
+      using E = nlohmann::json::parse_event_t;
+      if (event == E::object_start) keys.emplace_back();
+      if (event == E::object_end && !keys.empty()) keys.pop_back();
+      if (event == E::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second) {
+        throw InputError(name + ": key \"" + parsed.get<std::string>() + "\" appears twice in one object (which one is meant?)");
       }
       return true;
     });
@@ -41,11 +57,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& name)
 }
 
 nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_json_text(text.str(), path);
+  return parse_json_text(read_input_file(path, kMaxJsonFileBytes, "a JSON file"), path);
 }
 
 JsonValue::JsonValue(const nlohmann::json& value, std::string file, std::string path)

@@ -20,5 +20,9 @@ void append_double(std::string& out, double x);
 /// blanks and a trailing carriage return from each field.
 std::vector<std::string_view> split_csv_line(std::string_view line);
 std::string_view trim(std::string_view text);
+/// True when `text` is well-formed UTF-8 (paths and names go into JSON files, which must be).
+bool valid_utf8(std::string_view text);
+/// Throws InputError "`what` TEXT: not valid UTF-8 ..." unless valid_utf8(text).
+void require_utf8(std::string_view text, const std::string& what);
 
 }  // namespace porca

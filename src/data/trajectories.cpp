@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
 #include "core/text_format.h"
 
 namespace porca::data {
@@ -86,8 +87,7 @@ std::vector<Track> sorted_tracks(std::map<long long, Track>& m) {
 }  // namespace
 
 Clip read_ethucy(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open");
+  std::istringstream in(without_bom(read_input_file(file, kMaxCsvFileBytes, "a trajectory file")));
   Clip clip;
   clip.file = file;
   clip.format = "ethucy";
@@ -115,8 +115,7 @@ Clip read_ethucy(const std::string& file) {
 }
 
 Clip read_obsmat(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open");
+  std::istringstream in(without_bom(read_input_file(file, kMaxCsvFileBytes, "a trajectory file")));
   Clip clip;
   clip.file = file;
   clip.format = "obsmat";
@@ -148,11 +147,7 @@ Clip read_obsmat(const std::string& file) {
 namespace {
 std::vector<std::vector<std::string_view>> read_csv(const std::string& file, const std::vector<std::string>& header,
                                                     std::vector<std::size_t>& lines, std::string& storage) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file + ": cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  storage = s.str();
+  storage = without_bom(read_input_file(file, kMaxCsvFileBytes, "a trajectory CSV file"));
   std::vector<std::vector<std::string_view>> rows;
   std::string_view text(storage);
   std::size_t n = 0, pos = 0;
@@ -273,7 +268,7 @@ Dataset load_dataset(const std::string& path, const std::string& format) {
     bool is_ethucy = false;
     if (!is_obsmat && f.extension() == ".txt") {
       // Benchmark files hold four numbers per line; H.txt, info.txt and the like do not.
-      std::ifstream in(f);
+      std::istringstream in(read_input_file(f.string(), kMaxCsvFileBytes, "a trajectory file"));
       std::string line;
       while (std::getline(in, line) && trim(line).empty()) {
       }

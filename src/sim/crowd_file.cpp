@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
 #include "core/text_format.h"
 
 namespace porca {
@@ -36,8 +37,7 @@ std::string in_quotes(std::string_view s) {
 }  // namespace
 
 std::vector<CrowdAgentSpec> read_agents_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the agents file");
+  std::istringstream in(without_bom(read_input_file(path, kMaxCsvFileBytes, "an agents CSV file")));
 
   std::string line;
   std::size_t line_no = 0;
@@ -157,8 +157,6 @@ void validate_polygon(const models::Polygon& polygon, const std::string& where) 
 }
 
 std::vector<models::Polygon> read_obstacles_json(const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe) throw InputError(path + ": cannot open the obstacles file");
   const nlohmann::json doc = read_json_file(path);
   if (!doc.is_object() || !doc.contains("obstacles")) {
     throw InputError(path + ": expected an object {\"obstacles\": [...]}");
@@ -191,44 +189,6 @@ std::vector<models::Polygon> read_obstacles_json(const std::string& path) {
     polygons.push_back(std::move(polygon));
   }
   return polygons;
-}
-
-void prepare_output_file(const std::string& path, bool force, const std::string& flag) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path p(path);
-  if (path.empty()) throw InputError(flag + ": an empty path");
-  if (fs::is_directory(p, ec)) throw InputError(flag + " " + path + ": is a directory");
-  if (fs::exists(p, ec) && !force) {
-    throw InputError(flag + " " + path + ": exists (use --force to overwrite it)");
-  }
-  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  for (fs::path q = parent; !q.empty(); q = q.parent_path()) {
-    if (fs::exists(q, ec) && !fs::is_directory(q, ec)) {
-      throw InputError(flag + " " + path + ": " + q.string() + " is a file, not a directory");
-    }
-    if (q == q.parent_path()) break;
-  }
-  fs::create_directories(parent, ec);
-  if (ec) throw InputError(flag + " " + path + ": cannot create " + parent.string() + " (" + ec.message() + ")");
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write (is the directory there and writable?)");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename the temporary file into place");
-  }
 }
 
 }  // namespace porca

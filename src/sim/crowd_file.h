@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/output_file.h"
 #include "models/agent.h"
 #include "models/obstacle_set.h"
 
@@ -34,13 +35,6 @@ void validate_polygon(const models::Polygon& polygon, const std::string& where);
 /// Reads {"obstacles": [...]} and validates every polygon. Throws InputError.
 std::vector<models::Polygon> read_obstacles_json(const std::string& path);
 
-/// Writes `content` to `path` atomically: to a temporary file beside it, then renamed, so a
-/// reader never sees half a file. Throws InputError when the file cannot be written.
-void write_file_atomically(const std::string& path, const std::string& content);
-
-/// Before any work: `path` (given with `flag`) may be written. It must not exist unless `force`
-/// (no command overwrites a result unasked), and its directory is created if missing; a parent
-/// that is a file, or a directory that cannot be made, is an InputError naming flag and path.
-void prepare_output_file(const std::string& path, bool force, const std::string& flag);
+// Writing outputs: core/output_file.h (write_file_atomically, prepare_output_file).
 
 }  // namespace porca

@@ -181,8 +181,11 @@ ScenarioPtr load_scenario(const std::string& path) {
 }
 
 std::string resolve_scenario_path(const std::string& name_or_path) {
+  require_utf8(name_or_path, "scenario");
   std::error_code ec;
   if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
+  // Anything else that exists (a directory, a FIFO, a device) is the reader's to name.
+  if (fs::exists(name_or_path, ec)) return name_or_path;
   for (const fs::path& dir : {fs::path("scenarios"), fs::path(PORCA_SOURCE_DIR) / "scenarios"}) {
     const fs::path p = dir / (name_or_path + ".json");
     if (fs::is_regular_file(p, ec)) return p.string();

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "sim/crowd_file.h"
+#include "core/output_file.h"
 #include "core/input_error.h"
 #include "sim/metric_spec.h"
 
@@ -116,9 +116,9 @@ struct Canvas {
   void set_scale(const std::string& key, double data_max) {
     ymax = key.find("rate") != std::string::npos ? 1.0 : (data_max > 0 ? data_max : 1.0);
   }
-  void write(const fs::path& file) {
+  void write(const fs::path& file, Replace replace = Replace::kAllowed) {
     svg << "</svg>\n";
-    write_file_atomically(file.string(), svg.str());
+    write_file_atomically(file.string(), svg.str(), replace);
   }
 };
 
@@ -128,7 +128,8 @@ void add_unique(std::vector<std::string>& v, const std::string& x) {
 
 }  // namespace
 
-void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source) {
+void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source,
+                  bool force) {
   if (!summary.is_object() || !summary.contains("rows") || !summary["rows"].is_array()) {
     throw InputError(source + ": expected {\"rows\": [...]} (a porca bench summary.json)");
   }
@@ -140,6 +141,15 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
     add_unique(planners, text_of(rows[i], "planner", where));
     add_unique(scen, text_of(rows[i], "scenario", where));
     for (const auto& [key, title] : plotted(rows)) (void)metric(rows[i], key, where);
+  }
+  if (!force) {
+    for (const auto& [key, title] : plotted(rows)) {
+      std::error_code exists;
+      const fs::path file = fs::path(out_dir) / (key + ".svg");
+      if (fs::exists(fs::symlink_status(file, exists))) {
+        throw InputError(file.string() + ": exists (use --force to overwrite the plots)");
+      }
+    }
   }
   std::error_code ec;
   fs::create_directories(out_dir, ec);
@@ -175,7 +185,7 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
       }
     }
     c.legend(planners);
-    c.write(fs::path(out_dir) / (key + ".svg"));
+    c.write(fs::path(out_dir) / (key + ".svg"), force ? Replace::kAllowed : Replace::kNever);
   }
 }
 

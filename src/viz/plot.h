@@ -10,8 +10,10 @@ namespace porca::viz {
 
 /// One bar chart per Table II metric (a bar per scenario and planner, with its 95% interval), in
 /// out_dir/METRIC.svg. `source` names the summary in error messages; a summary that is not
-/// summary.json's shape is an InputError naming the field.
-void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source);
+/// summary.json's shape is an InputError naming the field. Without `force`, an SVG that exists
+/// already is an InputError before any is written.
+void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source,
+                  bool force = false);
 
 /// For a sweep over one axis: one line chart per metric against the axis' values (numeric axes
 /// to scale, others evenly spaced), a line per planner with 95% intervals, in out_dir.

@@ -16,12 +16,14 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-CommandResult run_porca(const std::string& args) {
+CommandResult run_porca(const std::string& args) { return run_porca_shell("", args); }
+
+CommandResult run_porca_shell(const std::string& prefix, const std::string& args) {
   const TempDir capture;
   const std::string out = capture.file("stdout");
   const std::string err = capture.file("stderr");
   const std::string command =
-      std::string(PORCA_BIN) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+      "{ " + prefix + std::string(PORCA_BIN) + " " + args + "; } >" + out + " 2>" + err + " </dev/null";
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);

@@ -14,6 +14,9 @@ struct CommandResult {
 
 /// Runs `porca <args>` (args are passed to the shell as they are).
 CommandResult run_porca(const std::string& args);
+/// The same after the shell commands `prefix` (e.g. "ulimit -f 8; "), which must end so that the
+/// binary's path can follow (with "exec " to replace the shell).
+CommandResult run_porca_shell(const std::string& prefix, const std::string& args);
 
 /// A fresh empty directory under the system's temporary directory, removed by the destructor.
 class TempDir {
