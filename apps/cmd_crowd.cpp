@@ -18,6 +18,7 @@
 #include "sim/crowd_file.h"
 #include "sim/crowd_sim.h"
 #include "core/input_error.h"
+#include "core/text_format.h"
 
 namespace porca::cli {
 
@@ -45,6 +46,13 @@ void run_crowd(const CrowdOptions& o) {
   // Read and validate everything before the output file is touched.
   prepare_output_file(o.out, o.force, "--out");
   std::vector<CrowdAgentSpec> specs = read_agents_csv(o.agents);
+  // The trajectory is built in memory and written at once (about 64 bytes a row): bounded.
+  constexpr double kMaxRows = 16e6;
+  const double rows = (static_cast<double>(o.steps) + 1.0) * static_cast<double>(specs.size());
+  if (rows > kMaxRows) {
+    throw InputError("--steps " + std::to_string(o.steps) + " with " + std::to_string(specs.size()) +
+                     " agents: " + format_double(rows) + " rows of output; at most 16000000 (about 1 GB): fewer steps or agents");
+  }
   std::vector<models::Polygon> polygons;
   if (!o.obstacles.empty()) polygons = read_obstacles_json(o.obstacles);
 

@@ -135,10 +135,14 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
 
   // The path planner and initial paths, once per scenario (may throw: no path).
   for (const auto& s : scenarios_) contexts_.push_back(std::make_unique<planners::ScenarioContext>(s));
-  // Every planner's parameters read (and checked) once per scenario, before any trial.
+  // Every planner's parameters read (and checked) once per scenario, and one instance built,
+  // before any trial: what a planner refuses (a world too large for its grid) fails here.
   for (std::size_t s = 0; s < scenarios_.size(); ++s) {
     configured_.emplace_back();
-    for (const auto& p : planners_) configured_.back().push_back(planners::configure_planner(p, *contexts_[s], params_));
+    for (const auto& p : planners_) {
+      configured_.back().push_back(planners::configure_planner(p, *contexts_[s], params_));
+      (void)configured_.back().back().make();
+    }
   }
 }
 

@@ -153,6 +153,20 @@ void check_waypoint_route(const Scenario& s, const std::string& file) {
   }
 }
 
+/// A trial must end in bounded time: its crowd times its physics steps is at most
+/// kMaxAgentStepsPerTrial (docs/SCENARIOS.md), checked before anything runs.
+void check_trial_size(const Scenario& s, const std::string& file) {
+  double people = static_cast<double>(s.crowd.pedestrians.size());
+  for (const auto& g : s.crowd.generators) people += static_cast<double>(g.count);
+  const double steps = std::ceil(s.simulation.time_limit / s.simulation.physics_dt());
+  if (people * steps > kMaxAgentStepsPerTrial) {
+    throw InputError(file + ": /simulation/time_limit: " + format_double(s.simulation.time_limit) + " s of " +
+                     format_double(people) + " pedestrians is " + format_double(people * steps) +
+                     " pedestrian-steps; a trial may have at most " + format_double(kMaxAgentStepsPerTrial) +
+                     " (about a quarter of an hour of world on one core): a shorter time_limit or a smaller crowd");
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
@@ -165,6 +179,7 @@ Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
   scenario_fields().read(root, s);
 
   check_vehicle_start(s, file);
+  check_trial_size(s, file);
   if (!s.path.plan) check_waypoint_route(s, file);
   return s;
 }

@@ -204,6 +204,11 @@ ScenarioPtr load_scenario(const std::string& path);
 Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
                         const std::string& name);
 
+/// The most pedestrian-steps (pedestrians x physics steps to time_limit) a trial may have: a
+/// bound on one trial's time (about a quarter of an hour of world on one core), checked by
+/// parse_scenario.
+inline constexpr double kMaxAgentStepsPerTrial = 1e9;
+
 /// Resolves a scenario argument: an existing path, or a name looked up as scenarios/NAME.json
 /// under the current directory and then the source tree's scenarios/. Throws InputError.
 std::string resolve_scenario_path(const std::string& name_or_path);

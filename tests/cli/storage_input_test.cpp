@@ -216,6 +216,30 @@ TEST(StorageInput, PathsThatAreNotUtf8AreRefusedBeforeAnyOutput) {
   EXPECT_FALSE(fs::exists(dir.file("m")));
 }
 
+TEST(StorageInput, WorkThatCannotFitInMemoryIsRefusedUpFront) {
+  TempDir dir;
+  // A 20 km world is inside the coordinate bounds, but not inside the planners' map grid.
+  json big = json::parse(read_text(kScenarios + "oncoming_crowd.json"));
+  big["world"]["bounds"] = json::parse("[[-10000, -10000], [10000, 10000]]");
+  const std::string file = dir.write("big.json", big.dump());
+  expect_refused(run_porca("run --scenario " + file + " --planner dynamic-hybrid-astar --seed 1"), "distance grid");
+  expect_refused(run_porca("bench --scenarios " + file + " --planners const-speed,dynamic-hybrid-astar --trials 1 --out " +
+                           dir.file("b")),
+                 "distance grid");
+  EXPECT_FALSE(fs::exists(dir.file("b") + "/trials.jsonl"));
+  // 5,000 people for 333,333 s: a trial of hours, refused by its size.
+  json endless = json::parse(read_text(kScenarios + "plaza_150.json"));
+  endless["crowd"]["generators"][0]["count"] = 5000;
+  endless["simulation"]["time_limit"] = 333333;
+  expect_refused(run_porca("validate " + dir.write("endless.json", endless.dump())), "pedestrian-steps");
+  // porca crowd's trajectory is built in memory: a million steps of 1000 agents is refused.
+  std::string agents = "id,x,y,vx,vy,radius,max_speed,goal_x,goal_y,pref_speed\n";
+  for (int i = 0; i < 1000; ++i) agents += std::to_string(i) + "," + std::to_string(i) + ",0,0,0,0.3,1.5,0,5,1.2\n";
+  expect_refused(run_porca("crowd --agents " + dir.write("a.csv", agents) + " --steps 1000000 --out " + dir.file("t.csv")),
+                 "rows of output");
+  EXPECT_FALSE(fs::exists(dir.file("t.csv")));
+}
+
 TEST(StorageInput, ACsvHeaderAfterAByteOrderMarkIsRead) {
   TempDir dir;
   const std::string agents = dir.write(

@@ -151,6 +151,35 @@ TEST(Despot, ATrialBudgetedSearchIsRepeatableAtAnyThreadCount) {
   EXPECT_NE(std::get<1>(run(1, 5)), 0);
 }
 
+TEST(Despot, AMemoryBoundStopsTheSearchWithAnAnswer) {
+  // A trial budget far beyond what memory holds: the search stops at its memory bound, says so,
+  // and still answers from the tree it grew; without the bound it would grow for 1e7 trials.
+  const Coin coin;
+  DespotParams p;
+  p.scenarios = 100;
+  p.max_trials = 10000000;
+  p.memory_mb = 0.01;  // 10 KB: a few expansions
+  Despot<Coin> despot(coin, p);
+  planners::DespotStats stats;
+  const int a = despot.search(coin_particles(100), 5, &stats);
+  EXPECT_TRUE(stats.memory_bound_reached);
+  EXPECT_LT(stats.trials, 10000000);
+  EXPECT_GT(stats.nodes, 1);
+  EXPECT_GE(a, 0);
+  // The same search with room to spare: the bound does not bind, nothing changes.
+  DespotParams q = p;
+  q.max_trials = 200;
+  q.memory_mb = 4096.0;
+  DespotParams r = q;
+  r.memory_mb = 1e6;
+  Despot<Coin> d1(coin, q), d2(coin, r);
+  planners::DespotStats s1, s2;
+  EXPECT_EQ(d1.search(coin_particles(100), 5, &s1), d2.search(coin_particles(100), 5, &s2));
+  EXPECT_FALSE(s1.memory_bound_reached);
+  EXPECT_EQ(s1.nodes, s2.nodes);
+  EXPECT_EQ(s1.lower, s2.lower);
+}
+
 TEST(Despot, ASearchOnAnotherParallelRegionsThreadIsTheSame) {
   // porca bench runs trials on OpenMP threads, each search with threads = 1: a search on the
   // bench's thread 1 must use its own thread 0's memory and counters, not index them by the

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/input_error.h"
+#include "core/text_format.h"
 #include "models/vehicle_footprint.h"
 
 namespace porca::planners {
@@ -11,7 +13,15 @@ DistanceGrid::DistanceGrid(const sim::Scenario& s, double resolution)
     : resolution_(resolution), origin_(s.bounds.min), length_(s.vehicle.length),
       width_(s.vehicle.width) {
   const Vec2 size = s.bounds.max - s.bounds.min;
-  cols_ = static_cast<int>(std::ceil(size.x() / resolution)) ;
+  const double cells = std::ceil(size.x() / resolution) * std::ceil(size.y() / resolution);
+  if (!(cells <= static_cast<double>(kMaxDistanceGridCells))) {
+    throw InputError(s.file + ": /world/bounds: a " + format_double(size.x()) + " x " + format_double(size.y()) +
+                     " m world needs " + format_double(cells) + " cells of " + format_double(resolution) +
+                     " m in the planners' distance grid; at most " + std::to_string(kMaxDistanceGridCells) +
+                     " (a world of about " + format_double(std::floor(std::sqrt(static_cast<double>(kMaxDistanceGridCells)) * resolution)) +
+                     " m square): a smaller world, or planners without a map grid");
+  }
+  cols_ = static_cast<int>(std::ceil(size.x() / resolution));
   rows_ = static_cast<int>(std::ceil(size.y() / resolution));
   dist_.assign(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), 0.0f);
   // Edges: obstacles and the four walls.

@@ -10,6 +10,10 @@ namespace porca::planners {
 
 using sim::Vec2;
 
+/// Cells a grid may have (4 bytes each: 64 MiB): a world larger than its resolution allows is
+/// refused up front (InputError) instead of exhausting memory.
+inline constexpr long long kMaxDistanceGridCells = 16LL << 20;
+
 class DistanceGrid {
  public:
   /// resolution: m per cell, (0, 1]. Cells outside the bounds or inside an obstacle hold <= 0.

@@ -79,6 +79,12 @@ struct DespotParams {
   /// few microseconds: a model whose steps cost nanoseconds (RockSample) needs many particles to
   /// pay for it, the driving POMDP's rollouts (tens of microseconds each) only two.
   int parallel_min_particles = 8;
+  /// MiB, > 0: the search's own memory bound. Once its tree and particles (estimated: the nodes,
+  /// and each particle's state with what Model::state_bytes says it holds beyond sizeof) would
+  /// pass it, no further trial starts and the search answers from the tree it has
+  /// (DespotStats::memory_bound_reached). Large enough never to bind at the budgets the
+  /// planners ship with; it keeps `trials=1e7` from exhausting the machine.
+  double memory_mb = 4096.0;
 };
 
 struct DespotStats {
@@ -91,6 +97,7 @@ struct DespotStats {
   double upper = 0.0;
   double ms = 0.0;
   int action = -1;
+  bool memory_bound_reached = false;  ///< The search stopped at DespotParams::memory_mb.
 };
 
 /// What DESPOT needs of a POMDP (the contract described at the top of this file). A model that
@@ -127,8 +134,13 @@ class Despot {
     reset(particles);
     long long trials = 0;
     const double budget = params_.time_per_move;
+    bool memory_bound = false;
     while (true) {
       if (params_.max_trials > 0 && trials >= params_.max_trials) break;
+      if (memory_bytes() > params_.memory_mb * 1048576.0) {
+        memory_bound = true;
+        break;
+      }
       if (params_.max_trials <= 0 &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= budget) {
         break;
@@ -158,6 +170,7 @@ class Despot {
       stats->lower = vnodes_[0].lower / vnodes_[0].weight;
       stats->upper = vnodes_[0].upper / vnodes_[0].weight;
       stats->action = best;
+      stats->memory_bound_reached = memory_bound;
       stats->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
     return best;
@@ -209,6 +222,22 @@ class Despot {
     std::vector<int> children;  ///< VNode indices.
     double lower = 0.0, upper = 0.0;
   };
+
+  /// The tree's and the particles' memory, estimated (the bound of DespotParams::memory_mb). A
+  /// model whose states hold memory of their own says how much (state_bytes); it is read off the
+  /// root's first particle.
+  double memory_bytes() const {
+    double state = sizeof(State);
+    if constexpr (requires(const Model m, const State& s) { { m.state_bytes(s) } -> std::convertible_to<double>; }) {
+      if (!vnodes_.empty() && !vnodes_[0].particles.empty()) {
+        state += model_->state_bytes(states_[static_cast<std::size_t>(vnodes_[0].particles[0])]);
+      }
+    }
+    const double kept_rollout = params_.continue_rollouts ? state + params_.rollout_depth * sizeof(double) : 0.0;
+    return static_cast<double>(vnodes_.size()) * (sizeof(VNode) + 4.0 * sizeof(int)) +
+           static_cast<double>(qnodes_.size()) * (sizeof(QNode) + 2.0 * sizeof(int)) +
+           static_cast<double>(particles_used_) * (state + kept_rollout + sizeof(int));
+  }
 
   std::uint64_t stream(int particle_scenario, int depth) const {
     return derive_seed(derive_seed(seed_, static_cast<std::uint64_t>(particle_scenario)),

@@ -149,6 +149,8 @@ class DrivingPomdp {
   void step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                     Scratch& scratch) const;
   double upper_bound(const State& s) const;
+  /// What a state holds beyond sizeof(State) (DESPOT's memory bound).
+  double state_bytes(const State& s) const { return static_cast<double>(s.pedestrians.capacity() * sizeof(Pedestrian)); }
   double leaf_value(const State& s) const;
   /// The rollout policy (params.rollout_policy).
   int default_action(const State& s) const;

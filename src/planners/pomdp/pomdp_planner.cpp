@@ -50,6 +50,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                 "target gap fraction of the weighted excess uncertainty"),
       F::number("lambda", "", in(0.0, 100.0), [](auto& c) -> auto& { return c.despot.lambda; },
                 "regularisation per belief node"),
+      F::number("memory_mb", "MiB", above(0.0, 1e6), [](auto& c) -> auto& { return c.despot.memory_mb; },
+                "the search's own memory bound: past it no further trial starts and the decision counts as a "
+                "timeout (never reached at the shipped budgets)"),
       F::integer("threads", in(1.0, 64.0), [](auto& c) -> auto& { return c.despot.threads; },
                  "OpenMP threads inside one search (the same tree and action at any count); for a single run "
                  "on idle cores: the search forks for every expansion, so trials run side by side by bench "
@@ -210,6 +213,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
                    {"depth", static_cast<double>(ds.max_depth)},
                    {"lower", ds.lower},
                    {"upper", ds.upper}};
+  stats_.timeout = ds.memory_bound_reached;
   sim::Command c;
   c.action = speed_action(a);
   return c;
