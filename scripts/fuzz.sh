@@ -2,7 +2,8 @@
 # Runs a libFuzzer target (tests/fuzz) for a bounded time, after replaying its regression cases.
 #   scripts/fuzz.sh TARGET SECONDS      e.g. scripts/fuzz.sh fuzz_scenario 60
 #   scripts/fuzz.sh all SECONDS         every target, SECONDS each
-# Targets: fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace.
+# Targets: fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace
+# fuzz_trials_record fuzz_flags.
 # Builds the fuzz preset (clang, ASan + UBSan) when needed. The corpus grows in build/fuzz/corpus
 # from the committed seeds in tests/fuzz/corpus; a finding is written to build/fuzz/findings and
 # fails the run: minimise it, fix the code, and keep it in tests/fuzz/regressions/TARGET/.
@@ -14,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:?usage: scripts/fuzz.sh TARGET|all SECONDS}
 seconds=${2:?usage: scripts/fuzz.sh TARGET|all SECONDS}
-all=(fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace)
+all=(fuzz_scenario fuzz_agents_csv fuzz_obstacles fuzz_trajectories fuzz_results fuzz_trace fuzz_trials_record fuzz_flags)
 if [ "$target" = all ]; then targets=("${all[@]}"); else targets=("$target"); fi
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz --target "${targets[@]}"

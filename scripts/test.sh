@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # The whole test suite: dependencies, the Release build (warnings are errors) and its tests
-# (including the headless-browser replay test, Release only, and the MPI test), the decision-speed check
-# (scripts/perf_check.sh), the same tests under AddressSanitizer + UndefinedBehaviorSanitizer,
-# the benchmark regression check (scripts/regression.sh), then every libFuzzer target for a
-# bounded time after replaying its regression cases (scripts/fuzz.sh). This is what CI runs
-# (.ci/run), which must stay under 25 minutes on 2 cores: the fuzzing gets PORCA_FUZZ_SECONDS
-# per target (default 20), less when the run is late (each target its share of the time left
-# before the 23-minute mark, measured after the fuzz build), and is skipped, saying so, when fewer
-# than 8 minutes remain at its start (scripts/fuzz.sh all 60 is the longer local run).
+# (including the headless-browser replay test, Release only, the MPI test and the install test),
+# the decision-speed check (scripts/perf_check.sh), the same tests under AddressSanitizer +
+# UndefinedBehaviorSanitizer, the benchmark regression check (scripts/regression.sh), then every
+# libFuzzer target for PORCA_FUZZ_SECONDS each (default 30) after replaying its regression cases
+# (scripts/fuzz.sh). This is what CI runs (.ci/run). The fuzzing runs whatever the machine's load
+# (it was skipped on a loaded machine before); on an idle 2-core machine the whole run takes about
+# 20 minutes, inside CI's 25 (scripts/fuzz.sh all 60 is the longer local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -23,11 +22,5 @@ ctest --preset asan
 
 scripts/regression.sh
 
-# The whole run must end 2 minutes inside CI's 25 (the clone and the runner's start-up take the rest).
-deadline=$(( $(date +%s) - SECONDS + 23 * 60 ))
-if [ $((deadline - $(date +%s))) -lt $((8 * 60)) ]; then
-  echo "test.sh: fuzzing skipped: ${SECONDS} s used of the 23-minute budget (run scripts/fuzz.sh all 60)"
-  exit 0
-fi
-PORCA_FUZZ_DEADLINE=$deadline scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-20}"
+scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-30}"
 echo "test.sh: done in ${SECONDS} s"

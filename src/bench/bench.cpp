@@ -353,14 +353,9 @@ nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::str
     while (std::getline(in, line)) {
       ++number;
       const std::string where = (fs::path(d) / "trials.jsonl").string() + ":" + std::to_string(number);
-      nlohmann::json j;
-      sim::TrialResult r;
-      try {
-        j = nlohmann::json::parse(line);
-        r = sim::TrialResult::from_json(j);
-      } catch (const std::exception&) {
-        throw InputError(where + ": not a trial record");
-      }
+      auto record = read_trial_record(line);
+      if (!record) throw InputError(where + ": not a trial record");
+      const auto& [j, r] = *record;
       plan.check_record(j, r, where);
       const auto key = std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>());
       const auto it = index.find(key);

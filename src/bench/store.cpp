@@ -15,6 +15,17 @@ namespace porca::bench {
 
 namespace fs = std::filesystem;
 
+std::optional<std::pair<nlohmann::json, sim::TrialResult>> read_trial_record(const std::string& line) {
+  try {
+    nlohmann::json j = nlohmann::json::parse(line);
+    sim::TrialResult r = sim::TrialResult::from_json(j);
+    if (!j.contains("trial") || !j["trial"].is_number_integer()) return std::nullopt;
+    return std::make_pair(std::move(j), std::move(r));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 TrialStore::TrialStore(const std::string& dir, const nlohmann::json& config, bool resume, const std::string& flag,
                        const RecordCheck& check)
     : dir_(dir) {
@@ -51,15 +62,9 @@ TrialStore::TrialStore(const std::string& dir, const nlohmann::json& config, boo
     long long number = 0;
     while (std::getline(in, line)) {
       ++number;
-      nlohmann::json j;
-      sim::TrialResult r;
-      try {
-        j = nlohmann::json::parse(line);
-        r = sim::TrialResult::from_json(j);
-        (void)j.at("trial").get<long long>();
-      } catch (const std::exception&) {
-        continue;  // a line cut by a kill or a full disk: that trial runs again
-      }
+      auto record = read_trial_record(line);
+      if (!record) continue;  // a line cut by a kill or a full disk: that trial runs again
+      const auto& [j, r] = *record;
       if (check) check(j, r, trials_path.string() + ":" + std::to_string(number));
       if (done_.emplace(std::make_tuple(r.scenario, r.planner, j.at("trial").get<long long>()), r).second) {
         kept.push_back(line);

@@ -10,6 +10,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <utility>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -20,6 +22,10 @@
 #include "sim/trial.h"
 
 namespace porca::bench {
+
+/// One trials.jsonl line as a record: its JSON and its result, or nothing when the line is not a
+/// whole trial record (a line cut by a kill or a full disk). Never throws.
+std::optional<std::pair<nlohmann::json, sim::TrialResult>> read_trial_record(const std::string& line);
 
 class TrialStore {
  public:

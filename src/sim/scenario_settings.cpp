@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/input_error.h"
+#include "core/text_format.h"
 #include "core/json_reader.h"
 
 namespace porca::sim {
@@ -11,6 +12,7 @@ namespace porca::sim {
 std::string ScenarioSetting::text() const { return field + "=" + value.dump(); }
 
 ScenarioSetting parse_setting(const std::string& item, const std::string& flag) {
+  require_utf8(item, flag);  // settings are written into manifests (JSON)
   const auto eq = item.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 >= item.size()) {
     throw InputError(flag + " '" + item + "': expected FIELD=VALUE (e.g. crowd.generators.0.count=20)");

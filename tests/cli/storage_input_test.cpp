@@ -214,6 +214,14 @@ TEST(StorageInput, PathsThatAreNotUtf8AreRefusedBeforeAnyOutput) {
   EXPECT_FALSE(fs::exists(dir.file("b")));
   expect_refused(run_porca("merge '" + dir.file("m\xFF") + "' --out " + dir.file("m")), "not valid UTF-8");
   EXPECT_FALSE(fs::exists(dir.file("m")));
+  // Flags whose values go into the manifest (a case found by fuzz_flags): printf makes the byte.
+  expect_refused(run_porca("bench --scenarios " + kScenarios + "oncoming_crowd.json --planners const-speed --trials 1" +
+                           " --set \"$(printf 'crowd.generators.0.count=\\3370')\" --out " + dir.file("c")),
+                 "not valid UTF-8");
+  expect_refused(run_porca("bench --scenarios " + kScenarios + "oncoming_crowd.json --planners reactive --trials 1" +
+                           " --param \"$(printf 'reactive.d_near=\\377')\" --out " + dir.file("d")),
+                 "not valid UTF-8");
+  EXPECT_FALSE(fs::exists(dir.file("c")));
 }
 
 TEST(StorageInput, WorkThatCannotFitInMemoryIsRefusedUpFront) {
