@@ -89,12 +89,14 @@ void add_bench_commands(CLI::App& app) {
   auto merge_dirs = std::make_shared<std::vector<std::string>>();
   auto merge_out = std::make_shared<std::string>();
   auto merge_quiet = std::make_shared<bool>(false);
+  auto merge_resume = std::make_shared<bool>(false);
   CLI::App* mg = app.add_subcommand("merge", "Join the shard directories of one porca bench --shard plan into one run");
   mg->add_option("dirs", *merge_dirs, "Shard directories (every K of N)")->required();
   mg->add_option("--out", *merge_out, "The joined run's directory (new)")->required();
   mg->add_flag("--quiet", *merge_quiet, "No progress on stderr");
-  mg->callback([merge_dirs, merge_out, merge_quiet] {
-    print_table(bench::merge_shards(*merge_dirs, *merge_out, !*merge_quiet));
+  mg->add_flag("--resume", *merge_resume, "Continue an interrupted merge into --out");
+  mg->callback([merge_dirs, merge_out, merge_quiet, merge_resume] {
+    print_table(bench::merge_shards(*merge_dirs, *merge_out, !*merge_quiet, *merge_resume));
   });
 
   auto s = std::make_shared<bench::SweepConfig>();

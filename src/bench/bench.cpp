@@ -278,7 +278,8 @@ nlohmann::json run_bench(const BenchConfig& c) {
   return finish(plan, store, matched, manifest, wall_start, c.resume);
 }
 
-nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool show_progress) {
+nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool show_progress,
+                            bool resume) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (dirs.empty()) throw InputError("porca merge: give the shard directories");
   for (const auto& d : dirs) require_utf8(d, "porca merge: shard directory");
@@ -369,7 +370,10 @@ nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::str
     throw InputError("porca merge: " + std::to_string(phase0.size() - seen.size()) + " of " +
                      std::to_string(phase0.size()) + " trials are missing from the shards");
   }
-  TrialStore store(out, plan.config(), false);
+  TrialStore store(out, plan.config(), resume, "--out",
+                   [&plan](const nlohmann::json& j, const sim::TrialResult& r, const std::string& where) {
+                     plan.check_record(j, r, where);
+                   });
   for (std::size_t i = 0; i < lines.size(); ++i) {
     store.add(lines[i].first, std::get<0>(keys[i]), std::get<1>(keys[i]), std::get<2>(keys[i]), lines[i].second);
   }

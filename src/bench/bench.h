@@ -46,8 +46,10 @@ nlohmann::json run_bench(const BenchConfig& config);
 /// Joins shard directories of one plan into `out` (porca merge): checks they are one plan's
 /// complete, disjoint shards with no gap, runs the matched Const-Speed trials (they need every
 /// shard's POMDP-PORCA speeds) and writes what one process would have written. InputError on
-/// any mismatch, before `out` is created.
-nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool progress);
+/// any mismatch, before `out` is created. With `resume`, continues an interrupted merge into `out`
+/// (the same plan's; what it holds is kept, the rest added or run).
+nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::string& out, bool progress,
+                            bool resume = false);
 
 /// git describe of the source tree ("-dirty": uncommitted changes outside results/ and runs/), or
 /// "unknown".

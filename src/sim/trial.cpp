@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/input_error.h"
 #include "core/stats.h"
@@ -228,49 +229,98 @@ nlohmann::json TrialResult::to_json(bool with_timing) const {
   return j;
 }
 
+namespace {
+
+// A record's fields, checked before they are converted: nlohmann's get<int>() of 1e300, or
+// get<std::uint64_t>() of -1.5, is undefined behaviour, not an exception (found by
+// fuzz_trials_record). Each throws std::invalid_argument naming the key.
+const nlohmann::json& record_field(const nlohmann::json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(std::string("missing ") + key);
+  return j[key];
+}
+int record_int(const nlohmann::json& j, const char* key) {
+  const auto& v = record_field(j, key);
+  if (!v.is_number_integer()) throw std::invalid_argument(std::string(key) + ": not an integer");
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                             : (v.get<long long>() < std::numeric_limits<int>::min() ||
+                                v.get<long long>() > std::numeric_limits<int>::max())) {
+    throw std::invalid_argument(std::string(key) + ": out of range");
+  }
+  return static_cast<int>(v.get<long long>());
+}
+double record_number(const nlohmann::json& j, const char* key) {
+  const auto& v = record_field(j, key);
+  if (!v.is_number()) throw std::invalid_argument(std::string(key) + ": not a number");
+  return v.get<double>();
+}
+bool record_bool(const nlohmann::json& j, const char* key) {
+  const auto& v = record_field(j, key);
+  if (!v.is_boolean()) throw std::invalid_argument(std::string(key) + ": not true or false");
+  return v.get<bool>();
+}
+std::string record_string(const nlohmann::json& j, const char* key) {
+  const auto& v = record_field(j, key);
+  if (!v.is_string()) throw std::invalid_argument(std::string(key) + ": not a string");
+  return v.get<std::string>();
+}
+std::uint64_t record_seed(const nlohmann::json& j, const char* key) {
+  const auto& v = record_field(j, key);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0)) {
+    throw std::invalid_argument(std::string(key) + ": not an unsigned integer");
+  }
+  return v.get<std::uint64_t>();
+}
+double record_value(const nlohmann::json& v) {
+  if (!v.is_number()) throw std::invalid_argument("not a number");
+  return v.get<double>();
+}
+
+}  // namespace
+
 TrialResult TrialResult::from_json(const nlohmann::json& j) {
   TrialResult r;
-  r.scenario = j.at("scenario").get<std::string>();
-  r.planner = j.at("planner").get<std::string>();
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.reached_goal = j.at("reached_goal").get<bool>();
-  r.travel_time_s = j.at("travel_time_s").get<double>();
-  r.collisions = j.at("collisions").get<int>();
-  r.collided = j.at("collided").get<bool>();
-  r.contacts = j.at("contacts").get<int>();
-  r.accelerations = j.at("accelerations").get<int>();
-  r.decelerations = j.at("decelerations").get<int>();
-  r.min_clearance_m = j.at("min_clearance_m").is_null()
-                          ? std::numeric_limits<double>::infinity()
-                          : j.at("min_clearance_m").get<double>();
-  r.distance_m = j.at("distance_m").get<double>();
-  r.mean_speed = j.at("mean_speed").get<double>();
-  r.decisions = j.at("decisions").get<int>();
-  const auto& pm = j.at("planning_ms");
-  r.planning_ms_mean = pm.at("mean").get<double>();
-  r.planning_ms_p50 = pm.at("p50").get<double>();
-  r.planning_ms_p95 = pm.at("p95").get<double>();
-  r.planning_ms_p99 = pm.at("p99").get<double>();
-  r.planning_ms_max = pm.at("max").get<double>();
-  r.timeouts = j.at("timeouts").get<int>();
+  r.scenario = record_string(j, "scenario");
+  r.planner = record_string(j, "planner");
+  r.seed = record_seed(j, "seed");
+  r.reached_goal = record_bool(j, "reached_goal");
+  r.travel_time_s = record_number(j, "travel_time_s");
+  r.collisions = record_int(j, "collisions");
+  r.collided = record_bool(j, "collided");
+  r.contacts = record_int(j, "contacts");
+  r.accelerations = record_int(j, "accelerations");
+  r.decelerations = record_int(j, "decelerations");
+  r.min_clearance_m =
+      record_field(j, "min_clearance_m").is_null() ? std::numeric_limits<double>::infinity() : record_number(j, "min_clearance_m");
+  r.distance_m = record_number(j, "distance_m");
+  r.mean_speed = record_number(j, "mean_speed");
+  r.decisions = record_int(j, "decisions");
+  const auto& pm = record_field(j, "planning_ms");
+  r.planning_ms_mean = record_number(pm, "mean");
+  r.planning_ms_p50 = record_number(pm, "p50");
+  r.planning_ms_p95 = record_number(pm, "p95");
+  r.planning_ms_p99 = record_number(pm, "p99");
+  r.planning_ms_max = record_number(pm, "max");
+  r.timeouts = record_int(j, "timeouts");
   if (j.contains("planner_stats")) {
-    for (const auto& [name, value] : j.at("planner_stats").items()) r.planner_stats.emplace_back(name, value.get<double>());
-  } else if (const double trials = j.at("despot_trials_per_decision").get<double>(); trials != 0.0) {
+    const auto& stats = j.at("planner_stats");
+    if (!stats.is_object()) throw std::invalid_argument("planner_stats: not an object");
+    for (const auto& [name, value] : stats.items()) r.planner_stats.emplace_back(name, record_value(value));
+  } else if (const double trials = record_number(j, "despot_trials_per_decision"); trials != 0.0) {
     r.planner_stats.emplace_back("trials", trials);  // a record from before planner_stats
   }
-  r.pedestrians = j.at("pedestrians").get<int>();
-  r.sim_time_s = j.at("sim_time_s").get<double>();
+  r.pedestrians = record_int(j, "pedestrians");
+  r.sim_time_s = record_number(j, "sim_time_s");
   for (const MetricSpec* m : metric_specs()) {
     if (!m->meter || !j.contains(m->name)) continue;
     const auto& v = j.at(m->name);
-    r.measures.emplace_back(m->name, v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+    r.measures.emplace_back(m->name, v.is_null() ? std::nullopt : std::optional<double>(record_value(v)));
   }
   if (j.contains("human_travel_time_s")) {
-    r.human_travel_time_s = j.at("human_travel_time_s").get<double>();
-    r.vehicle_contacts = j.at("vehicle_contacts").get<int>();
+    r.human_travel_time_s = record_number(j, "human_travel_time_s");
+    r.vehicle_contacts = record_int(j, "vehicle_contacts");
   }
-  r.wall_time_s = j.at("wall_time_s").get<double>();
-  r.realtime_factor = j.at("realtime_factor").get<double>();
+  r.wall_time_s = record_number(j, "wall_time_s");
+  r.realtime_factor = record_number(j, "realtime_factor");
   return r;
 }
 

@@ -169,6 +169,39 @@ TEST(StorageInput, RecordsOfAnotherRunAreRefusedByResumeAndMerge) {
   expect_refused(run_porca(base + " --out " + a + " --resume"), "planner 'dynamic-hybrid-astar' is not in this run");
 }
 
+TEST(StorageInput, AnInterruptedMergeResumes) {
+  TempDir dir;
+  const std::string base = "bench --scenarios " + kScenarios + "oncoming_crowd.json --planners const-speed,reactive --trials 4";
+  ASSERT_EQ(run_porca(base + " --shard 1/2 --out " + dir.file("s1")).status, 0);
+  ASSERT_EQ(run_porca(base + " --shard 2/2 --out " + dir.file("s2")).status, 0);
+  const std::string merge = "merge --quiet " + dir.file("s1") + " " + dir.file("s2") + " --out " + dir.file("m");
+  ASSERT_EQ(run_porca(merge).status, 0);
+  const std::string full = read_text(dir.file("m") + "/summary.json");
+  // As an interruption leaves it: half the lines, no summary, the manifest running.
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(read_text(dir.file("m") + "/trials.jsonl"));
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  {
+    std::ofstream f(dir.file("m") + "/trials.jsonl", std::ios::trunc);
+    for (std::size_t i = 0; i < lines.size() / 2; ++i) f << lines[i] << "\n";
+  }
+  fs::remove(dir.file("m") + "/summary.json");
+  expect_refused(run_porca(merge), "use --resume");
+  const auto resumed = run_porca(merge + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(trial_records(dir.file("m") + "/trials.jsonl").size(), lines.size());
+  json a = json::parse(full), b = json::parse(read_text(dir.file("m") + "/summary.json"));
+  for (auto* s : {&a, &b}) {
+    for (auto& row : (*s)["rows"]) {
+      row.erase("planning_ms");
+      row.erase("realtime_factor");
+    }
+  }
+  EXPECT_EQ(a, b);
+}
+
 TEST(StorageInput, InputsThatAreNotBoundedRegularFilesAreRefusedAtOnce) {
   TempDir dir;
   // A FIFO with no writer: refused without opening it (no hang).
