@@ -61,13 +61,12 @@ std::string matched_flag_key(const planners::MatchedParameter& m) {
 std::string matched_values_key(const planners::MatchedParameter& m) { return m.key + "_" + m.param + "s"; }
 
 double matched_value_in_range(const std::string& planner, const planners::MatchedParameter& m,
-                              const sim::Scenario& scenario, std::optional<double> mean) {
+                              const sim::Scenario& scenario, double mean) {
   for (const auto& f : planners::planner_spec(planner).params) {
     if (f.name != m.param) continue;
     const core::Resolve resolve = planners::resolver(scenario);
     const auto value = [&](const core::Bound& b) { return b.field.empty() ? b.value : resolve(b.field); };
-    if (!mean) return f.default_from.empty() ? std::stod(f.default_text) : resolve(f.default_from);
-    return std::clamp(*mean, value(f.range.lo), value(f.range.hi));
+    return std::clamp(mean, value(f.range.lo), value(f.range.hi));
   }
   throw std::logic_error("matched parameter '" + m.param + "' is not a parameter of " + planner);
 }
@@ -184,7 +183,10 @@ MatchedValues BenchPlan::matched_values(const Find& find) const {
           ++n;
         }
       }
-      out[p][scenarios_[s]->name] = matched_value_in_range(p, m, *scenarios_[s], n > 0 ? std::optional(sum / static_cast<double>(n)) : std::nullopt);
+      // With no success to take the mean of: the value the planner is configured with (its default).
+      const std::size_t index = static_cast<std::size_t>(std::find(planners_.begin(), planners_.end(), p) - planners_.begin());
+      out[p][scenarios_[s]->name] = n > 0 ? matched_value_in_range(p, m, *scenarios_[s], sum / static_cast<double>(n))
+                                          : configured_[s][index].number(m.param);
     }
   }
   return out;

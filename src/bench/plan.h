@@ -100,9 +100,9 @@ class BenchPlan {
 std::string matched_flag_key(const planners::MatchedParameter& m);
 /// The manifest's table of matched values ("const_speed_speeds").
 std::string matched_values_key(const planners::MatchedParameter& m);
-/// `mean` clamped into the parameter's range for `scenario`; the parameter's default without one.
+/// `mean` clamped into the parameter's range for `scenario`.
 double matched_value_in_range(const std::string& planner, const planners::MatchedParameter& m,
-                              const sim::Scenario& scenario, std::optional<double> mean);
+                              const sim::Scenario& scenario, double mean);
 
 /// `--shard K/N`: the jobs whose index in phase 0 is K - 1 modulo N (1 <= K <= N <= 100000).
 struct Shard {

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/json_reader.h"
 #include "core/stats.h"
 #include "core/text_format.h"
 #include "sim/metric_spec.h"
@@ -231,96 +231,67 @@ nlohmann::json TrialResult::to_json(bool with_timing) const {
 
 namespace {
 
-// A record's fields, checked before they are converted: nlohmann's get<int>() of 1e300, or
-// get<std::uint64_t>() of -1.5, is undefined behaviour, not an exception (found by
-// fuzz_trials_record). Each throws std::invalid_argument naming the key.
-const nlohmann::json& record_field(const nlohmann::json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(std::string("missing ") + key);
-  return j[key];
-}
-int record_int(const nlohmann::json& j, const char* key) {
-  const auto& v = record_field(j, key);
-  if (!v.is_number_integer()) throw std::invalid_argument(std::string(key) + ": not an integer");
-  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
-                             : (v.get<long long>() < std::numeric_limits<int>::min() ||
-                                v.get<long long>() > std::numeric_limits<int>::max())) {
-    throw std::invalid_argument(std::string(key) + ": out of range");
+/// A record's seed: an unsigned 64-bit integer (JsonValue::integer stops at 2^63 - 1).
+std::uint64_t record_seed(JsonValue& record) {
+  JsonValue v = record.at("seed");
+  if (!v.raw().is_number_unsigned() && !(v.raw().is_number_integer() && v.raw().get<long long>() >= 0)) {
+    v.fail("an unsigned integer");
   }
-  return static_cast<int>(v.get<long long>());
-}
-double record_number(const nlohmann::json& j, const char* key) {
-  const auto& v = record_field(j, key);
-  if (!v.is_number()) throw std::invalid_argument(std::string(key) + ": not a number");
-  return v.get<double>();
-}
-bool record_bool(const nlohmann::json& j, const char* key) {
-  const auto& v = record_field(j, key);
-  if (!v.is_boolean()) throw std::invalid_argument(std::string(key) + ": not true or false");
-  return v.get<bool>();
-}
-std::string record_string(const nlohmann::json& j, const char* key) {
-  const auto& v = record_field(j, key);
-  if (!v.is_string()) throw std::invalid_argument(std::string(key) + ": not a string");
-  return v.get<std::string>();
-}
-std::uint64_t record_seed(const nlohmann::json& j, const char* key) {
-  const auto& v = record_field(j, key);
-  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0)) {
-    throw std::invalid_argument(std::string(key) + ": not an unsigned integer");
-  }
-  return v.get<std::uint64_t>();
-}
-double record_value(const nlohmann::json& v) {
-  if (!v.is_number()) throw std::invalid_argument("not a number");
-  return v.get<double>();
+  return v.raw().get<std::uint64_t>();
 }
 
 }  // namespace
 
 TrialResult TrialResult::from_json(const nlohmann::json& j) {
+  // Every field checked before it is converted (JsonValue): nlohmann's get<int>() of 1e300 is
+  // undefined behaviour, not an exception (found by fuzz_trials_record).
+  JsonValue rec(j, "trial record", "");
+  constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+  const auto count = [&](const char* key) { return static_cast<int>(rec.at(key).integer(lo, hi)); };
+  const auto number = [&](const char* key) { return rec.at(key).number(); };
   TrialResult r;
-  r.scenario = record_string(j, "scenario");
-  r.planner = record_string(j, "planner");
-  r.seed = record_seed(j, "seed");
-  r.reached_goal = record_bool(j, "reached_goal");
-  r.travel_time_s = record_number(j, "travel_time_s");
-  r.collisions = record_int(j, "collisions");
-  r.collided = record_bool(j, "collided");
-  r.contacts = record_int(j, "contacts");
-  r.accelerations = record_int(j, "accelerations");
-  r.decelerations = record_int(j, "decelerations");
+  r.scenario = rec.at("scenario").string();
+  r.planner = rec.at("planner").string();
+  r.seed = record_seed(rec);
+  r.reached_goal = rec.at("reached_goal").boolean();
+  r.travel_time_s = number("travel_time_s");
+  r.collisions = count("collisions");
+  r.collided = rec.at("collided").boolean();
+  r.contacts = count("contacts");
+  r.accelerations = count("accelerations");
+  r.decelerations = count("decelerations");
   r.min_clearance_m =
-      record_field(j, "min_clearance_m").is_null() ? std::numeric_limits<double>::infinity() : record_number(j, "min_clearance_m");
-  r.distance_m = record_number(j, "distance_m");
-  r.mean_speed = record_number(j, "mean_speed");
-  r.decisions = record_int(j, "decisions");
-  const auto& pm = record_field(j, "planning_ms");
-  r.planning_ms_mean = record_number(pm, "mean");
-  r.planning_ms_p50 = record_number(pm, "p50");
-  r.planning_ms_p95 = record_number(pm, "p95");
-  r.planning_ms_p99 = record_number(pm, "p99");
-  r.planning_ms_max = record_number(pm, "max");
-  r.timeouts = record_int(j, "timeouts");
-  if (j.contains("planner_stats")) {
-    const auto& stats = j.at("planner_stats");
-    if (!stats.is_object()) throw std::invalid_argument("planner_stats: not an object");
-    for (const auto& [name, value] : stats.items()) r.planner_stats.emplace_back(name, record_value(value));
-  } else if (const double trials = record_number(j, "despot_trials_per_decision"); trials != 0.0) {
+      rec.at("min_clearance_m").raw().is_null() ? std::numeric_limits<double>::infinity() : number("min_clearance_m");
+  r.distance_m = number("distance_m");
+  r.mean_speed = number("mean_speed");
+  r.decisions = count("decisions");
+  JsonValue pm = rec.at("planning_ms");
+  r.planning_ms_mean = pm.at("mean").number();
+  r.planning_ms_p50 = pm.at("p50").number();
+  r.planning_ms_p95 = pm.at("p95").number();
+  r.planning_ms_p99 = pm.at("p99").number();
+  r.planning_ms_max = pm.at("max").number();
+  r.timeouts = count("timeouts");
+  if (rec.has("planner_stats")) {
+    JsonValue stats = rec.at("planner_stats");
+    if (!stats.is_object()) stats.fail("an object");
+    for (const auto& [name, value] : stats.raw().items()) r.planner_stats.emplace_back(name, stats.at(name).number());
+  } else if (const double trials = number("despot_trials_per_decision"); trials != 0.0) {
     r.planner_stats.emplace_back("trials", trials);  // a record from before planner_stats
   }
-  r.pedestrians = record_int(j, "pedestrians");
-  r.sim_time_s = record_number(j, "sim_time_s");
+  r.pedestrians = count("pedestrians");
+  r.sim_time_s = number("sim_time_s");
   for (const MetricSpec* m : metric_specs()) {
-    if (!m->meter || !j.contains(m->name)) continue;
-    const auto& v = j.at(m->name);
-    r.measures.emplace_back(m->name, v.is_null() ? std::nullopt : std::optional<double>(record_value(v)));
+    if (!m->meter || !rec.has(m->name)) continue;
+    JsonValue v = rec.at(m->name);
+    r.measures.emplace_back(m->name, v.raw().is_null() ? std::nullopt : std::optional<double>(v.number()));
   }
-  if (j.contains("human_travel_time_s")) {
-    r.human_travel_time_s = record_number(j, "human_travel_time_s");
-    r.vehicle_contacts = record_int(j, "vehicle_contacts");
+  if (rec.has("human_travel_time_s")) {
+    r.human_travel_time_s = number("human_travel_time_s");
+    r.vehicle_contacts = count("vehicle_contacts");
   }
-  r.wall_time_s = record_number(j, "wall_time_s");
-  r.realtime_factor = record_number(j, "realtime_factor");
+  r.wall_time_s = number("wall_time_s");
+  r.realtime_factor = number("realtime_factor");
   return r;
 }
 
