@@ -58,10 +58,33 @@ if(PORCA_FUZZ)
   target_link_options(porca_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The Python module (python/): on when pybind11 and Debian's Python are found. Debian's numpy and
+# pytest belong to /usr/bin/python3, so that is the interpreter unless one is given.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the Python found above
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(PORCA_PYTHON "Build the Python module porca (needs pybind11-dev, python3-dev, python3-numpy)" ${pybind11_FOUND})
+if(PORCA_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "PORCA_PYTHON is on but pybind11 or Python's headers were not found: "
+                        "apt-get install pybind11-dev python3-dev python3-numpy python3-pytest")
+  endif()
+  # The module is a shared object: the static libraries linked into it must be position independent.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 include(GNUInstallDirs)  # before the libraries: their install include directory
 add_subdirectory(src)
 add_subdirectory(examples)
 add_subdirectory(apps)
+if(PORCA_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PORCA_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -5,7 +5,9 @@ packages=(cmake g++ make libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-
           librsvg2-bin
           libopenmpi-dev openmpi-bin                # porca bench --mpi (found by CMake when present)
           clang libclang-rt-14-dev libomp-dev       # the fuzz targets and the ThreadSanitizer build
-          chromium)                                 # the porca replay browser test (headless)
+          chromium                                  # the porca replay browser test (headless)
+          pybind11-dev python3-dev python3-numpy    # the Python module (python/, docs/PYTHON.md)
+          python3-pytest python3-matplotlib)        # its tests; examples/python plots
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -112,3 +112,17 @@ gtest_discover_tests(examples_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME Install.AnOutsideProjectFindsAndLinksPorca
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.AnOutsideProjectFindsAndLinksPorca PROPERTIES TIMEOUT 600)
+
+# The Python module (python/, docs/PYTHON.md): pytest, one CTest entry per file so that they run
+# in parallel, against this build's module and binary.
+if(PORCA_PYTHON)
+  file(GLOB PORCA_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${PORCA_PY_TESTS})
+    get_filename_component(stem ${t} NAME_WE)
+    add_test(NAME Python.${stem}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PORCA_BIN=$<TARGET_FILE:porca>;PORCA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

@@ -32,7 +32,12 @@ DirectoryLock::~DirectoryLock() {
 bool directory_is_empty(const std::string& dir) {
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().filename() != DirectoryLock::kFile) return false;
+    const auto name = entry.path().filename();
+    if (name == DirectoryLock::kFile) continue;
+    // What a run killed before its first manifest leaves (the store opens trials.jsonl first):
+    // no trial finished, nothing to lose, and --resume has no manifest to go by.
+    if (name == "trials.jsonl" && entry.is_regular_file(ec) && entry.file_size(ec) == 0) continue;
+    return false;
   }
   return true;
 }

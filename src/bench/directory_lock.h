@@ -23,7 +23,8 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
-/// Is `dir` empty but for the lock file?
+/// Is `dir` empty but for the lock file (and an empty trials.jsonl: a run killed before it wrote
+/// anything)?
 bool directory_is_empty(const std::string& dir);
 
 }  // namespace porca::bench

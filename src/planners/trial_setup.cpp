@@ -30,8 +30,7 @@ sim::TrialResult run_named_trial(const ScenarioContext& context, const std::stri
   return run_trial_with(context, *p, seed, trace);
 }
 
-sim::TrialResult run_trial_with(const ScenarioContext& context, sim::Planner& planner, std::uint64_t seed,
-                                std::string* trace) {
+sim::TrialOptions trial_options(const ScenarioContext& context, std::string* trace) {
   sim::TrialOptions options;
   options.trace = trace;
   if (const HybridAStar* astar = context.path_planner()) {
@@ -47,7 +46,13 @@ sim::TrialResult run_trial_with(const ScenarioContext& context, sim::Planner& pl
       return plan.found ? plan.path : nullptr;
     };
   }
-  return sim::run_trial(context.shared_scenario(), planner, context.initial_path(), seed, options);
+  return options;
+}
+
+sim::TrialResult run_trial_with(const ScenarioContext& context, sim::Planner& planner, std::uint64_t seed,
+                                std::string* trace) {
+  return sim::run_trial(context.shared_scenario(), planner, context.initial_path(), seed,
+                        trial_options(context, trace));
 }
 
 sim::TrialResult run_named_trial(sim::ScenarioPtr scenario, const std::string& planner,

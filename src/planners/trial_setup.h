@@ -39,6 +39,11 @@ class ScenarioContext {
   double initial_plan_ms_ = 0.0;
 };
 
+/// The options of every trial of `context`: re-planning the path when it is planned, and the
+/// trace when `trace` is set. A sim::TrialRun built with them and context.initial_path() steps
+/// the trial run_trial_with() runs.
+sim::TrialOptions trial_options(const ScenarioContext& context, std::string* trace = nullptr);
+
 /// One trial of `planner` (built for `context`), re-planning the path when it must.
 sim::TrialResult run_trial_with(const ScenarioContext& context, sim::Planner& planner, std::uint64_t seed,
                                 std::string* trace = nullptr);

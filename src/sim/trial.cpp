@@ -21,7 +21,7 @@ namespace {
 
 /// What the vehicle's sensors give at this moment (a planner never sees more): its own pose, speed
 /// and place on the path, the people present and the other vehicles.
-void observe(const World& world, const Path& path, bool replanned, Observation& obs) {
+void sense(const World& world, const Path& path, bool replanned, Observation& obs) {
   obs.time = world.time();
   obs.vehicle = world.vehicle().pose;
   obs.speed = world.vehicle().speed;
@@ -55,112 +55,154 @@ std::shared_ptr<const Path> waypoint_path(const Scenario& scenario) {
   return std::make_shared<const Path>(scenario.path.waypoints);
 }
 
-TrialResult run_trial(const ScenarioPtr& compiled, Planner& planner, std::shared_ptr<const Path> path,
-                      std::uint64_t seed, const TrialOptions& options) {
-  const Scenario& scenario = *compiled;
-  const auto wall_start = std::chrono::steady_clock::now();
-  Rng crowd_rng(derive_seed(seed, "crowd"));
-  Rng world_rng(derive_seed(seed, "world"));
-  Rng vehicle_rng(derive_seed(seed, "vehicle"));
-  Rng planner_rng(derive_seed(seed, "planner"));
+struct TrialRun::Meters {
+  std::vector<std::pair<const MetricSpec*, std::unique_ptr<TrialMeter>>> list;
+};
 
+namespace {
+
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+TrialRun::TrialRun(const ScenarioPtr& compiled, std::string planner, std::shared_ptr<const Path> path,
+                   std::uint64_t seed, TrialOptions options)
+    : scenario_(compiled),
+      seed_(seed),
+      options_(std::move(options)),
+      world_rng_(derive_seed(seed, "world")),
+      vehicle_rng_(derive_seed(seed, "vehicle")),
+      planner_rng_(derive_seed(seed, "planner")),
+      path_(std::move(path)),
+      meters_(std::make_unique<Meters>()),
+      wall_start_s_(seconds_now()) {
+  const Scenario& scenario = *scenario_;
+  Rng crowd_rng(derive_seed(seed, "crowd"));
   const auto& spec = scenario.vehicle;
-  const auto& simspec = scenario.simulation;
   VehicleState start;
   start.pose = spec.start;
   start.speed = spec.start_speed;
-  start.path_arc = path->project(start.pose.position);
-  World world(compiled, generate_crowd(scenario, crowd_rng), start);
+  start.path_arc = path_->project(start.pose.position);
+  world_ = std::make_unique<World>(scenario_, generate_crowd(scenario, crowd_rng), start);
 
-  TrialResult r;
+  TrialResult& r = record_;
   r.scenario = scenario.name;
-  r.planner = std::string(planner.name());
+  r.planner = std::move(planner);
   r.seed = seed;
-  r.pedestrians = static_cast<int>(world.pedestrians().size());
+  r.pedestrians = static_cast<int>(world_->pedestrians().size());
   if (scenario.recording) r.human_travel_time_s = scenario.recording->human_travel_time_s;
-  r.min_clearance_m = world.clearance();
+  r.min_clearance_m = world_->clearance();
 
-  std::string* trace = options.trace;
-  if (trace) start_trace(*trace, scenario, r.planner, seed, *path, world);
-
-  if (options.on_step) options.on_step(world);
-  std::vector<std::pair<const MetricSpec*, std::unique_ptr<TrialMeter>>> meters;
+  if (options_.trace) start_trace(*options_.trace, scenario, r.planner, seed, *path_, *world_);
+  if (options_.on_step) options_.on_step(*world_);
   for (const MetricSpec* m : metric_specs()) {
-    if (m->meter) meters.emplace_back(m, m->meter(scenario));
+    if (m->meter) meters_->list.emplace_back(m, m->meter(scenario));
   }
-  std::vector<double> planning_ms;
-  PlannerStatSums stat_sums;
-  double speed = spec.start_speed;
-  Observation obs;
-  const double dt = simspec.physics_dt();
-  const double eps = 1e-9;
-  bool done = false;
-  while (!done && world.time() < simspec.time_limit - eps) {
-    const Path* replanned = nullptr;
-    if (options.replan) {
-      if (auto p = options.replan(world.vehicle().pose, *path)) {
-        path = std::move(p);
-        replanned = path.get();
-      }
-    }
-    observe(world, *path, replanned != nullptr, obs);
-    const auto t0 = std::chrono::steady_clock::now();
-    Command cmd = planner.decide(obs, planner_rng);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    planning_ms.push_back(ms);
-    const DecisionStats& stats = planner.last_stats();
-    stat_sums.add(stats);
-    if (stats.timeout) ++r.timeouts;
-    ++r.decisions;
-    if (cmd.path && !cmd.path->empty()) {
-      path = cmd.path;
-      replanned = path.get();
-    }
-    if (!cmd.target_speed) {
-      if (cmd.action == SpeedAction::kAccelerate) ++r.accelerations;
-      if (cmd.action == SpeedAction::kDecelerate) ++r.decelerations;
-    }
-    speed = next_speed(spec, simspec.planner_period, world.vehicle().speed, cmd, vehicle_rng);
+}
 
-    for (int sub = 0; sub < simspec.substeps; ++sub) {
-      const double steering =
-          cmd.steering ? std::clamp(*cmd.steering, -spec.max_steer, spec.max_steer)
-                       : pure_pursuit_steering(spec, world.vehicle(), *path);
-      const auto& hits = world.step(speed, steering, *path, world_rng);
-      if (options.on_step) options.on_step(world);
-      for (auto& [metric, meter] : meters) meter->step(world, cmd, dt);
-      r.collisions += static_cast<int>(hits.size());
-      r.contacts += static_cast<int>(world.last_contacts().size());
-      r.vehicle_contacts += static_cast<int>(world.last_vehicle_contacts().size());
-      r.min_clearance_m = std::min(r.min_clearance_m, world.last_min_clearance());
-      r.distance_m += speed * dt;
-      if (trace) {
-        append_step(*trace, false, world, sub == 0 ? cmd.action : SpeedAction::kMaintain, hits,
-                    world.last_contacts(), sub == 0 ? replanned : nullptr,
-                    sub == 0 ? planner.decision_info() : nlohmann::json(nullptr));
-      }
-      if ((world.vehicle().pose.position - spec.goal).norm() <= spec.goal_tolerance) {
-        r.reached_goal = true;
-        done = true;
-        break;
-      }
+TrialRun::~TrialRun() = default;
+
+double TrialRun::time_limit() const { return scenario_->simulation.time_limit; }
+
+bool TrialRun::done() const {
+  constexpr double eps = 1e-9;
+  return reached_ || world_->time() >= time_limit() - eps;
+}
+
+const Observation& TrialRun::observe() {
+  if (observed_) return obs_;
+  replanned_ = nullptr;
+  if (options_.replan && !done()) {
+    if (auto p = options_.replan(world_->vehicle().pose, *path_)) {
+      path_ = std::move(p);
+      replanned_ = path_.get();
     }
   }
-  r.sim_time_s = world.time();
-  r.travel_time_s = world.time();
+  sense(*world_, *path_, replanned_ != nullptr, obs_);
+  observed_ = true;
+  return obs_;
+}
+
+void TrialRun::step(const Command& cmd, double ms, const DecisionStats& stats, const nlohmann::json& decision_info) {
+  if (done()) throw std::logic_error("TrialRun::step: the trial is over");
+  observe();  // a caller that decided without looking still re-plans as the loop does
+  observed_ = false;
+  TrialResult& r = record_;
+  const auto& spec = scenario_->vehicle;
+  const auto& simspec = scenario_->simulation;
+  World& world = *world_;
+  planning_ms_.push_back(ms);
+  stat_sums_.add(stats);
+  if (stats.timeout) ++r.timeouts;
+  ++r.decisions;
+  const Path* replanned = replanned_;
+  if (cmd.path && !cmd.path->empty()) {
+    path_ = cmd.path;
+    replanned = path_.get();
+  }
+  if (!cmd.target_speed) {
+    if (cmd.action == SpeedAction::kAccelerate) ++r.accelerations;
+    if (cmd.action == SpeedAction::kDecelerate) ++r.decelerations;
+  }
+  const double speed = next_speed(spec, simspec.planner_period, world.vehicle().speed, cmd, vehicle_rng_);
+  const double dt = simspec.physics_dt();
+  for (int sub = 0; sub < simspec.substeps; ++sub) {
+    const double steering = cmd.steering ? std::clamp(*cmd.steering, -spec.max_steer, spec.max_steer)
+                                         : pure_pursuit_steering(spec, world.vehicle(), *path_);
+    const auto& hits = world.step(speed, steering, *path_, world_rng_);
+    if (options_.on_step) options_.on_step(world);
+    for (auto& [metric, meter] : meters_->list) meter->step(world, cmd, dt);
+    r.collisions += static_cast<int>(hits.size());
+    r.contacts += static_cast<int>(world.last_contacts().size());
+    r.vehicle_contacts += static_cast<int>(world.last_vehicle_contacts().size());
+    r.min_clearance_m = std::min(r.min_clearance_m, world.last_min_clearance());
+    r.distance_m += speed * dt;
+    if (options_.trace) {
+      append_step(*options_.trace, false, world, sub == 0 ? cmd.action : SpeedAction::kMaintain, hits,
+                  world.last_contacts(), sub == 0 ? replanned : nullptr,
+                  sub == 0 ? decision_info : nlohmann::json(nullptr));
+    }
+    if ((world.vehicle().pose.position - spec.goal).norm() <= spec.goal_tolerance) {
+      reached_ = true;
+      break;
+    }
+  }
+}
+
+TrialResult TrialRun::result() {
+  if (finished_) return record_;
+  TrialResult r = record_;
+  r.reached_goal = reached_;
+  r.sim_time_s = world_->time();
+  r.travel_time_s = world_->time();
   r.collided = r.collisions > 0;
   r.mean_speed = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
-  for (const auto& [metric, meter] : meters) r.measures.emplace_back(metric->name, meter->value(r));
-  summarize_planning(planning_ms, r);
-  if (r.decisions > 0) r.planner_stats = stat_sums.means(static_cast<double>(r.decisions));
-  r.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  for (const auto& [metric, meter] : meters_->list) r.measures.emplace_back(metric->name, meter->value(r));
+  summarize_planning(planning_ms_, r);
+  if (r.decisions > 0) r.planner_stats = stat_sums_.means(static_cast<double>(r.decisions));
+  r.wall_time_s = seconds_now() - wall_start_s_;
   r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
-  if (trace) {
-    finish_trace(*trace, r.to_json(false));
+  if (done()) {
+    if (options_.trace) finish_trace(*options_.trace, r.to_json(false));
+    record_ = r;
+    finished_ = true;
   }
   return r;
+}
+
+TrialResult run_trial(const ScenarioPtr& scenario, Planner& planner, std::shared_ptr<const Path> path,
+                      std::uint64_t seed, const TrialOptions& options) {
+  TrialRun run(scenario, std::string(planner.name()), std::move(path), seed, options);
+  while (!run.done()) {
+    const Observation& obs = run.observe();
+    const auto t0 = std::chrono::steady_clock::now();
+    Command cmd = planner.decide(obs, run.planner_rng());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    run.step(cmd, ms, planner.last_stats(), options.trace ? planner.decision_info() : nlohmann::json(nullptr));
+  }
+  return run.result();
 }
 
 void PlannerStatSums::add(const DecisionStats& stats) {

@@ -89,6 +89,66 @@ struct TrialOptions {
   std::function<void(const World&)> on_step;
 };
 
+/// One trial advanced a planner period at a time, for a caller that decides itself (the Python
+/// module's World, a planner driven from outside). run_trial() is this loop with a Planner, so a
+/// trial stepped here with the same commands gives the same record.
+///
+/// Each period: observe() (re-planning the path first when options.replan says so), the caller
+/// decides, then step() with the command and the decision's statistics.
+class TrialRun {
+ public:
+  /// `planner` is the name the record and the trace carry.
+  TrialRun(const ScenarioPtr& scenario, std::string planner, std::shared_ptr<const Path> path,
+           std::uint64_t seed, TrialOptions options = {});
+  ~TrialRun();
+  TrialRun(const TrialRun&) = delete;
+  TrialRun& operator=(const TrialRun&) = delete;
+
+  /// The goal reached or the time limit passed: step() is refused from then on.
+  bool done() const;
+  /// What the vehicle's sensors give now (a planner never sees more). The same object until the
+  /// next step(); the first call of a period re-plans the path when it must.
+  const Observation& observe();
+  /// The planner's own stream, derived from (seed, "planner").
+  Rng& planner_rng() { return planner_rng_; }
+  /// Applies `command` for one planner period. `ms` is the decision's wall time as the caller
+  /// measured it, `stats` the planner's statistics of it, `decision_info` what the trace stores
+  /// for it (Planner::decision_info). Throws std::logic_error when done().
+  void step(const Command& command, double ms, const DecisionStats& stats = {},
+            const nlohmann::json& decision_info = nullptr);
+  /// The record of the trial (once done(), the final one; before, the trial so far). The trace,
+  /// when one was asked for, is completed by the first call after done().
+  TrialResult result();
+  const World& world() const { return *world_; }
+  /// The counts so far (collisions, contacts, decisions, distance, ...); result() completes them.
+  const TrialResult& so_far() const { return record_; }
+  bool reached_goal() const { return reached_; }
+  /// The path the vehicle follows now (observe() may have re-planned it).
+  const std::shared_ptr<const Path>& path() const { return path_; }
+  const Scenario& scenario() const { return *scenario_; }
+  std::uint64_t seed() const { return seed_; }
+  double time_limit() const;
+
+ private:
+  struct Meters;
+  ScenarioPtr scenario_;
+  std::uint64_t seed_;
+  TrialOptions options_;
+  Rng world_rng_, vehicle_rng_, planner_rng_;
+  std::shared_ptr<const Path> path_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Meters> meters_;
+  TrialResult record_;
+  Observation obs_;
+  const Path* replanned_ = nullptr;  ///< This period's new path, if observe() re-planned.
+  bool observed_ = false;
+  bool reached_ = false;
+  bool finished_ = false;
+  std::vector<double> planning_ms_;
+  PlannerStatSums stat_sums_;
+  double wall_start_s_ = 0.0;
+};
+
 /// Runs one trial. `path` is the initial path (the scenario's waypoints or a planned one).
 TrialResult run_trial(const ScenarioPtr& scenario, Planner& planner,
                       std::shared_ptr<const Path> path, std::uint64_t seed,

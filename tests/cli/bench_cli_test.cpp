@@ -110,6 +110,20 @@ TEST(BenchCli, ResumeAfterAKillGivesTheSameSummary) {
   EXPECT_EQ(std::count(again.begin(), again.end(), '\n'), 6);  // none lost, none repeated
 }
 
+TEST(BenchCli, ARunKilledBeforeItsManifestCanStartAgain) {
+  // A kill between opening the store and writing the first manifest leaves the lock and an empty
+  // trials.jsonl: --resume has no manifest to go by, so a fresh run must take the directory.
+  TempDir dir;
+  std::filesystem::create_directories(dir.file("cut"));
+  dir.write("cut/.lock", "");
+  dir.write("cut/trials.jsonl", "");
+  const auto r = run_porca(kSmall + " --out " + dir.file("cut"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::filesystem::create_directories(dir.file("kept"));
+  dir.write("kept/trials.jsonl", "{}\n");  // but a line of anything is something to keep
+  EXPECT_EQ(run_porca(kSmall + " --out " + dir.file("kept")).status, 2);
+}
+
 TEST(BenchCli, BadInputIsOneLineExitTwoAndLeavesResultsUntouched) {
   TempDir dir;
   ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("b")).status, 0);
