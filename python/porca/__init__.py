@@ -31,6 +31,7 @@ from ._porca import (  # noqa: F401  (the public names)
     metrics,
     models,
     planners,
+    register_metric,
     shipped_scenarios,
     source_version,
     write_file,
@@ -39,7 +40,7 @@ from ._porca import (  # noqa: F401  (the public names)
 __all__ = [
     "Command", "InputError", "Observation", "Param", "Planner", "RegisteredPlanner", "Rng", "Scenario",
     "SpeedAction", "World", "bench", "load_scenario", "make_planner", "merge", "metrics", "models", "planners",
-    "register_planner", "run_trial", "shipped_scenarios", "source_version", "write_file",
+    "register_metric", "register_planner", "run_trial", "shipped_scenarios", "source_version", "write_file",
 ]
 
 

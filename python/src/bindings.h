@@ -115,5 +115,6 @@ void bind_scenarios(py::module_& m);
 void bind_world(py::module_& m);
 void bind_planners(py::module_& m);
 void bind_bench(py::module_& m);
+void bind_metrics(py::module_& m);
 
 }  // namespace porca::python

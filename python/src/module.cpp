@@ -14,4 +14,5 @@ PYBIND11_MODULE(_porca, m) {
   porca::python::bind_world(m);
   porca::python::bind_planners(m);
   porca::python::bind_bench(m);
+  porca::python::bind_metrics(m);
 }

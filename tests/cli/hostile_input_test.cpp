@@ -236,6 +236,32 @@ TEST(HostileInput, ClipsThatCannotBeImported) {
   expect_bad(run_porca("import --data " + ped + " --format vci --crowd replay --out " + out), "exists");
 }
 
+TEST(HostileInput, AClipWithAPersonKilometresAwayRunsOrIsRefusedWithExitTwo) {
+  // One person 9.5 km from the rest stretches the imported world to 9 x 3 km: every planner either
+  // runs it or refuses it up front (the map grid of Dynamic-Hybrid-A*), never exit 1.
+  TempDir dir;
+  std::string peds = "id,frame,label,x_est,y_est,vx_est,vy_est\n";
+  for (int f = 0; f < 90; ++f) {
+    peds += "1," + std::to_string(f) + ",ped,5," + std::to_string(0.05 * f) + ",0,1.5\n";
+    peds += "2," + std::to_string(f) + ",ped,9000," + std::to_string(3000 + 0.02 * f) + ",0,0.6\n";
+  }
+  const std::string ped = dir.write("far_traj_ped_filtered.csv", peds);
+  std::string moving = "id,frame,label,x_est,y_est,psi_est,vel_est\n";
+  for (int f = 0; f < 90; ++f) moving += "1," + std::to_string(f) + ",veh," + std::to_string(0.05 * f) + ",-3,0,1.5\n";
+  dir.write("far_traj_veh_filtered.csv", moving);
+  for (const std::string crowd : {"replay", "reactive"}) {
+    const std::string out = dir.file("far_" + crowd + ".json");
+    const auto imported = run_porca("import --data " + ped + " --format vci --crowd " + crowd + " --out " + out);
+    ASSERT_EQ(imported.status, 0) << imported.err;
+    ASSERT_EQ(run_porca("validate " + out).status, 0);
+    for (const std::string planner : {"const-speed", "reactive", "pomdp-porca", "pomdp-pref-vel"}) {
+      const auto r = run_porca("run --scenario " + out + " --planner " + planner + " --seed 1");
+      EXPECT_EQ(r.status, 0) << crowd << " " << planner << ": " << r.err;
+    }
+    expect_bad(run_porca("run --scenario " + out + " --planner dynamic-hybrid-astar --seed 1"), "distance grid");
+  }
+}
+
 TEST(HostileInput, CsvFieldsWithCommasAreQuoted) {
   TempDir dir;
   auto s = shipped("oncoming_crowd");
