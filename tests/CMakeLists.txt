@@ -116,13 +116,20 @@ set_tests_properties(Install.AnOutsideProjectFindsAndLinksPorca PROPERTIES TIMEO
 # The Python module (python/, docs/PYTHON.md): pytest, one CTest entry per file so that they run
 # in parallel, against this build's module and binary.
 if(PORCA_PYTHON)
+  set(PORCA_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PORCA_BIN=$<TARGET_FILE:porca>;PORCA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(PORCA_SANITIZE)
+    # Debian's Python is not built with the sanitizers: their runtimes are preloaded so that the
+    # module's ASan + UBSan code can load; Python's own allocations at exit are not our leaks.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    string(APPEND PORCA_PY_ENV ";LD_PRELOAD=${asan_rt}:${ubsan_rt};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;PORCA_SANITIZED=1")
+  endif()
   file(GLOB PORCA_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(t ${PORCA_PY_TESTS})
     get_filename_component(stem ${t} NAME_WE)
     add_test(NAME Python.${stem}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 900
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PORCA_BIN=$<TARGET_FILE:porca>;PORCA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 900 ENVIRONMENT "${PORCA_PY_ENV}")
   endforeach()
 endif()

@@ -37,10 +37,12 @@ def main():
                 if row is None or row.get(key) is None:
                     continue
                 m = row[key]
+                if m["value"] is None:  # nothing counted (a travel time without a success)
+                    continue
                 xs.append(i + (k - (len(planners) - 1) / 2) * width)
                 values.append(m["value"])
-                low.append(m["value"] - m["ci95"][0])
-                high.append(m["ci95"][1] - m["value"])
+                low.append(max(m["value"] - m["ci95"][0], 0.0))
+                high.append(max(m["ci95"][1] - m["value"], 0.0))
             ax.bar(xs, values, width, yerr=[low, high], capsize=3, label=planner)
         ax.set_xticks(range(len(scenarios)), scenarios, rotation=15)
         ax.set_title(title)

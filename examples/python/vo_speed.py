@@ -63,9 +63,12 @@ def main():
     summary = porca.bench(scenarios=["stationary_crowd", "oncoming_crowd", "plaza_150"],
                           planners=[VoSpeed, "pomdp-porca"], trials=args.trials, out=args.out,
                           processes=args.processes, resume=args.resume)
+    def shown(metric, digits):
+        return "-" if metric["value"] is None else f"{metric['value']:.{digits}f}"
+
     for row in summary["rows"]:
-        print(f"{row['scenario']:18} {row['planner']:12} success {row['success_rate']['value']:.3f}  "
-              f"collisions {row['collision_rate']['value']:.3f}  travel {row['travel_time_s']['value']:.1f} s")
+        print(f"{row['scenario']:18} {row['planner']:12} success {shown(row['success_rate'], 3)}  "
+              f"collisions {shown(row['collision_rate'], 3)}  travel {shown(row['travel_time_s'], 1)} s")
 
 
 if __name__ == "__main__":  # bench's worker processes import this file: the run only here

@@ -19,7 +19,11 @@ std::array<double, 2> wilson_interval(long long k, long long n, double z) {
   const double z2 = z * z;
   const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
   const double half = z * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn)) / (1 + z2 / nn);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 (k = n) the lower (upper) end is exactly 0 (1): centre and half are equal there,
+  // but their rounded difference is not (5.6e-17), and an interval must hold its estimate.
+  const double lo = k == 0 ? 0.0 : std::max(0.0, centre - half);
+  const double hi = k == n ? 1.0 : std::min(1.0, centre + half);
+  return {lo, hi};
 }
 
 double t_quantile_975(long long df) {

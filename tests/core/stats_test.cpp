@@ -26,6 +26,14 @@ TEST(Stats, WilsonIntervalsMatchKnownValues) {
   EXPECT_NEAR(ci[1], 0.9794046948, 1e-9);
 }
 
+TEST(Stats, AWilsonIntervalHoldsItsEstimateExactlyAtTheEnds) {
+  // 0 of 3 gave a lower end of 5.6e-17 (a rounded difference of equal terms), above the estimate.
+  for (long long n : {1, 3, 7, 300, 100000}) {
+    EXPECT_EQ(core::wilson_interval(0, n)[0], 0.0) << n;
+    EXPECT_EQ(core::wilson_interval(n, n)[1], 1.0) << n;
+  }
+}
+
 TEST(Stats, MeanIntervalUsesStudentT) {
   const auto m = core::mean_interval({1.0, 2.0, 3.0, 4.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.5);

@@ -1,4 +1,6 @@
 """The Gymnasium-style environment."""
+import os
+
 import numpy as np
 import pytest
 
@@ -71,6 +73,8 @@ def rss_kib():
     return 0
 
 
+@pytest.mark.skipif(os.environ.get("PORCA_SANITIZED") == "1",
+                    reason="ASan holds freed memory in quarantine: RSS measures it, not us (Release runs this)")
 def test_memory_stays_flat_over_a_thousand_resets():
     env = CrowdDrivingEnv("plaza_150")
     for seed in range(100):  # warm up allocators and caches
@@ -82,3 +86,11 @@ def test_memory_stays_flat_over_a_thousand_resets():
         env.step(0)
     grown = rss_kib() - before
     assert grown < 8 * 1024, f"RSS grew by {grown} KiB over 1000 resets"
+
+
+def test_gymnasiums_own_checker_passes_where_gymnasium_is_installed():
+    gymnasium = pytest.importorskip("gymnasium")  # not packaged for Debian 12: skipped here
+    from gymnasium.utils.env_checker import check_env
+    env = CrowdDrivingEnv("oncoming_crowd", max_pedestrians=5)
+    assert isinstance(env, gymnasium.Env)
+    check_env(env, skip_render_check=True)
