@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "bench/absent_planner.h"
 #include "bench/mpi_runner.h"
 #include "bench/plan.h"
 #include "bench/store.h"
@@ -331,6 +332,7 @@ nlohmann::json merge_shards(const std::vector<std::string>& dirs, const std::str
   for (const auto& [k, v] : config.at("params").items()) bc.params.push_back(k + "=" + v.get<std::string>());
   if (config.contains("set")) bc.set = config["set"].get<std::vector<std::string>>();
   if (config.contains("extra")) bc.extra = config["extra"];
+  enter_absent_planners(bc.planners, bc.params);
   const BenchPlan plan(bc);
   if (plan.request_hash() != hash) {
     throw InputError("porca merge: the shards' plan " + hash + " is not this checkout's (" + plan.request_hash() +

@@ -68,6 +68,26 @@ def test_a_cpp_planners_trials_are_the_same_from_python_and_the_cli(tmp_path):
     assert summary_rows(tmp_path / "py") == summary_rows(tmp_path / "cli")
 
 
+def test_its_shards_merge_with_the_cli_and_from_python_alike(tmp_path):
+    kw = dict(scenarios=SCENARIOS, planners=[SlowDown, "pomdp-porca", "const-speed"], trials=3, seed=6,
+              params={SlowDown: {"gap": 4}, "pomdp-porca": {"trials": 20}}, progress=False)
+    porca.bench(out=str(tmp_path / "whole"), **kw)
+    for k in (1, 2):
+        porca.bench(out=str(tmp_path / f"s{k}"), shard=f"{k}/2", **kw)
+    shards = [str(tmp_path / "s1"), str(tmp_path / "s2")]
+    porca.merge(shards, str(tmp_path / "py"), progress=False)
+    cli("merge", *shards, "--out", str(tmp_path / "cli"))  # the CLI does not know slow-down: it needs not
+    for merged in ("py", "cli"):
+        assert trial_lines(tmp_path / merged) == trial_lines(tmp_path / "whole")
+        assert summary_rows(tmp_path / merged) == summary_rows(tmp_path / "whole")
+    # Shards that lack a trial are refused (merge runs none of the shards' trials itself).
+    lines = (tmp_path / "s2" / "trials.jsonl").read_text().splitlines()
+    kept = [line for line in lines if json.loads(line)["planner"] != "slow-down"]
+    (tmp_path / "s2" / "trials.jsonl").write_text("".join(line + "\n" for line in kept))
+    r = cli("merge", *shards, "--out", str(tmp_path / "cut"), check=False)
+    assert r.returncode == 2 and "missing" in r.stderr
+
+
 WORKER = """
 import sys
 sys.path.insert(0, {here!r})
