@@ -159,14 +159,19 @@ void add_bench_commands(CLI::App& app) {
       "check-regression", "Compare a summary.json with thresholds; exit 3 naming failing rows (2: bad input)");
   ch->add_option("summary", cr->first, "summary.json")->required();
   ch->add_option("thresholds", cr->second, "results/regression.json")->required();
-  ch->callback([cr] {
+  auto only_present = std::make_shared<bool>(false);
+  ch->add_flag("--only-present", *only_present,
+               "Check only the threshold rows the summary has (a run of a subset); at least one must match");
+  ch->callback([cr, only_present] {
     const auto result = bench::check_regression(read_json_file(cr->first), cr->first,
-                                                read_json_file(cr->second), cr->second);
+                                                read_json_file(cr->second), cr->second, *only_present);
     if (!result.failures.empty()) {
       for (const auto& f : result.failures) std::cerr << "porca: regression: " << f << "\n";
       throw ExitCode{3};
     }
-    std::cout << "check-regression: " << result.checked << " rows within thresholds\n";
+    std::cout << "check-regression: " << result.checked << " rows within thresholds";
+    if (*only_present) std::cout << " (" << result.absent << " absent from the summary, not checked)";
+    std::cout << "\n";
   });
 }
 

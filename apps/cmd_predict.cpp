@@ -21,6 +21,7 @@ namespace {
 struct PredictOptions {
   std::vector<std::string> data;
   std::string format = "auto";
+  data::VciSource vci;
   std::string models = "const-vel,pref-vel,orca,porca";
   double threshold = 0.4;
   std::string out;  ///< Empty: print only.
@@ -56,7 +57,7 @@ void run_predict(const PredictOptions& o) {
   if (p.models.empty()) throw InputError("--models: no model given");
   // Load everything first: bad data fails before any output is written.
   std::vector<data::Dataset> sets;
-  for (const auto& d : o.data) sets.push_back(data::load_dataset(d, o.format));
+  for (const auto& d : o.data) sets.push_back(data::load_dataset(d, o.format, o.vci));
   nlohmann::json result;
   result["threshold"] = o.threshold;
   result["datasets"] = nlohmann::json::array();
@@ -86,6 +87,8 @@ void add_predict_commands(CLI::App& app) {
   CLI::App* p = app.add_subcommand("predict", "Prediction accuracy of the motion models on real trajectories (Table I)");
   p->add_option("--data", o->data, "A data set: a directory (every track file under it) or a file; repeatable")->required();
   p->add_option("--format", o->format, "auto | ethucy | obsmat | vci");
+  p->add_option("--dataset", o->vci.dataset, "vci: dut | citr (default auto: DUT if the path says 'dut', else CITR)");
+  p->add_option("--fps", o->vci.fps, "vci: the recording's frames per second (default: the data set's)");
   p->add_option("--models", o->models, "Comma-separated models (default all four)");
   p->add_option("--threshold", o->threshold, "Success: mean error below this (m)")->check(CLI::PositiveNumber);
   p->add_option("--out", o->out, "JSON output (.json); the CSV goes beside it (default: print the JSON, write nothing)");

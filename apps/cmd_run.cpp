@@ -129,7 +129,8 @@ void add_run_commands(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run one trial and print its metrics as one JSON line");
   run->add_option("--scenario", o->scenario, "Scenario name (scenarios/NAME.json) or file")->required();
   run->add_option("--planner", o->planner, "Planner name (see `porca list`)")->required();
-  auto* seed = run->add_option("--seed", o->seed, "Trial seed (the crowd and all noise derive from it)");
+  auto* seed = run->add_option("--seed", o->seed,
+                               "Trial seed (the crowd and all noise derive from it); default 1 when neither --seed nor --bench-trial is given");
   run->add_option("--bench-trial", o->bench_trial,
                   "Use the seed of trial K of a `porca bench` run (its seed: --base-seed) instead of --seed")
       ->check(CLI::Range(static_cast<std::int64_t>(0), static_cast<std::int64_t>(100000)))

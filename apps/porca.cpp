@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "core/input_error.h"
+#include "core/version.h"
 
 namespace {
 
@@ -42,6 +43,7 @@ void harden(CLI::App& app) {
 
 int main(int argc, char** argv) {
   CLI::App app{"porca: PORCA crowd models, a Box2D crowd world, planners and benchmarks"};
+  app.set_version_flag("--version", std::string("porca ") + porca::core::build_version());
   app.require_subcommand(1);
   app.fallthrough(false);
   porca::cli::add_crowd_commands(app);

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from typing import Iterable, Mapping, Sequence
 
 from . import _porca
+from ._porca import __version__  # noqa: F401  (the build's git describe, as `porca --version`)
 from ._porca import (  # noqa: F401  (the public names)
     Command,
     InputError,

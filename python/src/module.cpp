@@ -2,6 +2,7 @@
 // the Python half: the Planner base class, bench with processes, the gym-style environment).
 #include "bindings.h"
 #include "core/input_error.h"
+#include "core/version.h"
 
 PYBIND11_MODULE(_porca, m) {
   namespace py = pybind11;
@@ -15,4 +16,5 @@ PYBIND11_MODULE(_porca, m) {
   porca::python::bind_planners(m);
   porca::python::bind_bench(m);
   porca::python::bind_metrics(m);
+  m.attr("__version__") = porca::core::build_version();
 }

@@ -22,6 +22,7 @@
 #include "bench/plan.h"
 #include "bench/store.h"
 #include "bench/summary.h"
+#include "core/version.h"
 #include "core/json_reader.h"
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
@@ -124,7 +125,8 @@ nlohmann::json base_manifest(const BenchPlan& plan, const nlohmann::json& config
   nlohmann::json m;
   m["config"] = config;
   m["request_hash"] = plan.request_hash();
-  m["version"] = source_version();
+  m["version"] = core::build_version();  // the binary's code
+  m["source_version"] = source_version();  // the tree it ran from, now
   m["compiler"] = std::string("g++ ") + __VERSION__;
   m["threads"] = threads;
   if (ranks > 0) m["mpi_ranks"] = ranks;

@@ -36,7 +36,7 @@ std::string string_field(const nlohmann::json& row, const char* key, const std::
 }  // namespace
 
 RegressionResult check_regression(const nlohmann::json& summary, const std::string& summary_name,
-                                  const nlohmann::json& th, const std::string& th_name) {
+                                  const nlohmann::json& th, const std::string& th_name, bool only_present) {
   if (!th.is_object() || !th.contains("rows") || !th["rows"].is_array()) {
     throw InputError(th_name + ": expected {\"rows\": [...]}");
   }
@@ -71,7 +71,11 @@ RegressionResult check_regression(const nlohmann::json& summary, const std::stri
       if (string_field(r, "scenario", rw) == scenario && string_field(r, "planner", rw) == planner) row = &r;
     }
     if (!row) {
-      out.failures.push_back(name + ": missing from the summary");
+      if (only_present) {
+        ++out.absent;
+      } else {
+        out.failures.push_back(name + ": missing from the summary (--only-present checks a run of a subset)");
+      }
       continue;
     }
     ++out.checked;
@@ -88,6 +92,9 @@ RegressionResult check_regression(const nlohmann::json& summary, const std::stri
     if (t.contains("max_collision_rate") && cr > bound("max_collision_rate")) {
       out.failures.push_back(name + ": collision rate " + format_double(cr) + " > " + format_double(bound("max_collision_rate")));
     }
+  }
+  if (only_present && out.checked == 0) {
+    throw InputError(summary_name + ": no row of " + th_name + " is in the summary (--only-present has nothing to check)");
   }
   return out;
 }

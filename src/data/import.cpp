@@ -154,9 +154,7 @@ void check_config(const ImportConfig& c) {
 }
 
 Clip read_clip(const ImportConfig& c) {
-  std::string lower = c.data;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  return c.format == "vci"      ? read_vci(c.data, lower.find("dut") != std::string::npos)
+  return c.format == "vci"      ? read_vci(c.data, c.vci)
          : c.format == "obsmat" ? read_obsmat(c.data)
                                 : read_ethucy(c.data);
 }
@@ -419,6 +417,11 @@ nlohmann::json import_scenario(const ImportConfig& c) {
                            {"dropped_people", dropped_people},
                            {"dropped_parked_vehicles", others.dropped_parked}};
   if (c.crowd == "reactive") source["model"] = c.model;
+  if (c.format == "vci") {
+    source["dataset"] = clip.dataset;
+    source["fps"] = clip.fps;
+    source["dataset_from"] = c.vci.dataset == "auto" ? "the path" : "--dataset";
+  }
   nlohmann::json vehicle_track = nlohmann::json::array();
   for (std::size_t i = 0; i < drive.poses.size(); ++i) {
     const Pose& d = drive.poses[i];

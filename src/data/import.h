@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "data/trajectories.h"
+
 namespace porca::data {
 
 struct ImportConfig {
@@ -22,6 +24,7 @@ struct ImportConfig {
   std::string crowd = "replay";      ///< replay | reactive
   std::string model = "porca";       ///< Reactive crowds: porca | orca | social-force.
   std::string name;                  ///< Scenario name; default: derived from the file and window.
+  VciSource vci;                     ///< vci: which recording (DUT or CITR) and its frame rate.
 };
 
 /// The scenario file's JSON, validated by the scenario reader. Throws InputError naming the file

@@ -145,13 +145,15 @@ Clip read_obsmat(const std::string& file) {
 }
 
 namespace {
+/// The rows of a CSV file with a header, each row's fields in the order of `header` (found by name
+/// in the file's header: any order, other columns ignored).
 std::vector<std::vector<std::string_view>> read_csv(const std::string& file, const std::vector<std::string>& header,
                                                     std::vector<std::size_t>& lines, std::string& storage) {
   storage = without_bom(read_input_file(file, kMaxCsvFileBytes, "a trajectory CSV file"));
   std::vector<std::vector<std::string_view>> rows;
   std::string_view text(storage);
-  std::size_t n = 0, pos = 0;
-  bool have_header = false;
+  std::size_t n = 0, pos = 0, columns = 0;
+  std::vector<std::size_t> column;  // column[i]: where header[i] is in the file
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
@@ -160,29 +162,60 @@ std::vector<std::vector<std::string_view>> read_csv(const std::string& file, con
     ++n;
     if (trim(line).empty()) continue;
     auto f = split_csv_line(line);
-    if (!have_header) {
-      if (f.size() != header.size()) bad(file, n, "unexpected header (expected " + std::to_string(header.size()) + " columns)");
-      for (std::size_t i = 0; i < header.size(); ++i) {
-        if (f[i] != header[i]) bad(file, n, "unexpected header column '" + std::string(f[i]) + "' (expected '" + header[i] + "')");
+    if (column.empty()) {
+      columns = f.size();
+      for (const auto& name : header) {
+        std::size_t found = f.size();
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          if (trim(f[i]) != name) continue;
+          if (found != f.size()) bad(file, n, "column '" + name + "' appears twice in the header");
+          found = i;
+        }
+        if (found == f.size()) {
+          std::string all;
+          for (const auto& h : header) all += (all.empty() ? "" : ", ") + h;
+          bad(file, n, "the header has no column '" + name + "' (needed: " + all + ", in any order)");
+        }
+        column.push_back(found);
       }
-      have_header = true;
       continue;
     }
-    if (f.size() != header.size()) bad(file, n, "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size()));
-    rows.push_back(std::move(f));
+    if (f.size() != columns) bad(file, n, "expected " + std::to_string(columns) + " fields, found " + std::to_string(f.size()));
+    std::vector<std::string_view> row;
+    row.reserve(header.size());
+    for (const std::size_t c : column) row.push_back(f[c]);
+    rows.push_back(std::move(row));
     lines.push_back(n);
   }
-  if (!have_header) throw InputError(file + ": empty file");
+  if (column.empty()) throw InputError(file + ": empty file");
   return rows;
 }
 }  // namespace
 
+std::string vci_dataset(const std::string& path, const VciSource& source) {
+  if (source.fps && !(*source.fps > 0.0 && *source.fps <= 1000.0)) {
+    throw InputError("--fps " + format_double(*source.fps) + ": expected frames per second in (0, 1000]");
+  }
+  if (source.dataset == "dut" || source.dataset == "citr") return source.dataset;
+  if (source.dataset != "auto") throw InputError("--dataset " + source.dataset + ": expected auto | dut | citr");
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  return lower.find("dut") != std::string::npos ? "dut" : "citr";
+}
+
 Clip read_vci(const std::string& ped_file, bool dut) {
+  return read_vci(ped_file, VciSource{dut ? "dut" : "citr", std::nullopt});
+}
+
+Clip read_vci(const std::string& ped_file, const VciSource& source) {
+  const bool dut = vci_dataset(ped_file, source) == "dut";
   Clip clip;
   clip.file = ped_file;
   clip.format = "vci";
+  clip.dataset = dut ? "dut" : "citr";
   clip.sample_step = dut ? 8 : 10;
-  clip.sample_dt = dut ? 8 / 23.976 : 10 / 29.97;
+  clip.fps = source.fps.value_or(dut ? 23.976 : 29.97);
+  clip.sample_dt = clip.sample_step / clip.fps;
   clip.past = 3;
   clip.future = 9;
   clip.vehicle_length = dut ? 4.5 : 2.2;
@@ -238,7 +271,7 @@ Clip read_vci(const std::string& ped_file, bool dut) {
   return clip;
 }
 
-Dataset load_dataset(const std::string& path, const std::string& format) {
+Dataset load_dataset(const std::string& path, const std::string& format, const VciSource& vci) {
   if (format != "auto" && format != "ethucy" && format != "obsmat" && format != "vci") {
     throw InputError("--format " + format + ": unknown format (auto | ethucy | obsmat | vci)");
   }
@@ -257,9 +290,6 @@ Dataset load_dataset(const std::string& path, const std::string& format) {
     files.push_back(path);
   }
   std::sort(files.begin(), files.end());
-  std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  const bool dut = lower.find("dut") != std::string::npos;
   const bool has_obsmat = std::any_of(files.begin(), files.end(), [](const fs::path& p) { return p.filename() == "obsmat.txt"; });
   for (const auto& f : files) {
     const std::string name = f.filename().string();
@@ -278,7 +308,7 @@ Dataset load_dataset(const std::string& path, const std::string& format) {
                   });
       if (is_ethucy && has_obsmat && name.rfind("biwi_", 0) == 0) is_ethucy = false;  // duplicate of obsmat
     }
-    if ((format == "auto" || format == "vci") && is_vci) d.clips.push_back(read_vci(f.string(), dut));
+    if ((format == "auto" || format == "vci") && is_vci) d.clips.push_back(read_vci(f.string(), VciSource{vci.dataset == "auto" ? vci_dataset(path, vci) : vci.dataset, vci.fps}));
     if ((format == "auto" || format == "obsmat") && is_obsmat) d.clips.push_back(read_obsmat(f.string()));
     if ((format == "auto" || format == "ethucy") && is_ethucy) d.clips.push_back(read_ethucy(f.string()));
     if (format == "ethucy" && !fs::is_directory(path, ec) && !is_ethucy) d.clips.push_back(read_ethucy(f.string()));

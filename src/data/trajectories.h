@@ -9,6 +9,7 @@
 // are InputError naming the file and line.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ struct VehicleTrack {
 struct Clip {
   std::string file;
   std::string format;  ///< ethucy | obsmat | vci
+  std::string dataset;  ///< vci: dut | citr (VciSource), as read.
+  double fps = 0.0;     ///< vci: frames per second, as read.
   std::vector<Track> pedestrians;
   std::vector<VehicleTrack> vehicles;
   long long sample_step = 1;  ///< Frames per sample.
@@ -55,16 +58,28 @@ struct Dataset {
   std::vector<Clip> clips;
 };
 
+/// The two recordings in the vci format differ in frame rate and vehicle: DUT (every 8th frame of
+/// 23.976 fps; cars 4.5 x 1.8 m) and CITR (every 10th of 29.97 fps; the golf cart 2.2 x 1.2 m).
+/// Files carry neither, so the set is given (`porca import --dataset`) or, by default, taken
+/// from the path: "dut" anywhere in it (any case) means DUT.
+struct VciSource {
+  std::string dataset = "auto";  ///< auto | dut | citr.
+  /// Frames per second of the recording; default the set's (23.976 DUT, 29.97 CITR).
+  std::optional<double> fps;
+};
 /// Every track file under `path` (a file or a directory, searched recursively in name order).
 /// `format`: auto | ethucy | obsmat | vci. ETH/UCY text files that duplicate an obsmat.txt of
 /// the same data set (biwi_*.txt beside original/obsmat.txt) are skipped: obsmat has the true
 /// time base. Throws InputError.
-Dataset load_dataset(const std::string& path, const std::string& format = "auto");
+Dataset load_dataset(const std::string& path, const std::string& format = "auto", const VciSource& vci = {});
 
 Clip read_ethucy(const std::string& file);
 Clip read_obsmat(const std::string& file);
-/// `dut`: DUT's frame rate (every 8th frame of 23.976 fps; cars 4.5 x 1.8 m) instead of
-/// CITR's (every 10th of 29.97 fps; the golf cart 2.2 x 1.2 m).
+/// `source.dataset` resolved for `path`: "dut" or "citr". Throws InputError for another value
+/// or an fps outside (0, 1000].
+std::string vci_dataset(const std::string& path, const VciSource& source);
+/// Columns are found by their header names (any order; other columns are ignored).
+Clip read_vci(const std::string& ped_file, const VciSource& source = {});
 Clip read_vci(const std::string& ped_file, bool dut);
 
 }  // namespace porca::data

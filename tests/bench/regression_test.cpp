@@ -50,6 +50,21 @@ TEST(Regression, ARowMissingFromTheSummaryIsAFailure) {
   EXPECT_NE(r.failures[0].find("other"), std::string::npos);
 }
 
+TEST(Regression, OnlyPresentChecksTheRowsASubsetRunHas) {
+  auto t = thresholds({{"min_success_rate", 0.9}});
+  t["rows"].push_back(json{{"scenario", "s"}, {"planner", "absent"}, {"min_success_rate", 0.5}});
+  const auto r = bench::check_regression(summary_with(0.95, 0.0), "sum.json", t, "thr.json", true);
+  EXPECT_EQ(r.checked, 1);
+  EXPECT_EQ(r.absent, 1);
+  EXPECT_TRUE(r.failures.empty());
+  // The present row still fails when it breaks its bound.
+  EXPECT_EQ(bench::check_regression(summary_with(0.5, 0.0), "sum.json", t, "thr.json", true).failures.size(), 1u);
+  // A summary that matches no row is no pass.
+  auto none = thresholds({{"min_success_rate", 0.9}});
+  none["rows"][0]["planner"] = "absent";
+  EXPECT_THROW(bench::check_regression(summary_with(1.0, 0.0), "sum.json", none, "thr.json", true), InputError);
+}
+
 TEST(Regression, MalformedThresholdsAreInputErrors) {
   const auto s = summary_with(1.0, 0.0);
   EXPECT_THROW(bench::check_regression(s, "sum.json", json{{"rows", json::array()}}, "thr.json"), InputError);

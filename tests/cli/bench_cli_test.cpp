@@ -110,6 +110,21 @@ TEST(BenchCli, ResumeAfterAKillGivesTheSameSummary) {
   EXPECT_EQ(std::count(again.begin(), again.end(), '\n'), 6);  // none lost, none repeated
 }
 
+TEST(BenchCli, TheBinaryKnowsItsVersionAndEveryManifestRecordsIt) {
+  const auto v = run_porca("--version");
+  ASSERT_EQ(v.status, 0) << v.err;
+  ASSERT_EQ(v.out.rfind("porca ", 0), 0u) << v.out;
+  std::string version = v.out.substr(6);
+  while (!version.empty() && version.back() == '\n') version.pop_back();
+  EXPECT_FALSE(version.empty());
+  EXPECT_NE(version, "unknown");  // built from a git checkout
+  TempDir dir;
+  ASSERT_EQ(run_porca(kSmall + " --out " + dir.file("b")).status, 0);
+  const auto manifest = nlohmann::json::parse(read_text(dir.file("b/manifest.json")));
+  EXPECT_EQ(manifest.at("version"), version);
+  EXPECT_TRUE(manifest.contains("source_version"));
+}
+
 TEST(BenchCli, ARunKilledBeforeItsManifestCanStartAgain) {
   // A kill between opening the store and writing the first manifest leaves the lock and an empty
   // trials.jsonl: --resume has no manifest to go by, so a fresh run must take the directory.

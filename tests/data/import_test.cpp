@@ -176,6 +176,56 @@ void expect_refused(const data::ImportConfig& cfg, const std::string& needle) {
   }
 }
 
+TEST(Import, TheDataSetIsChosenByFlagOrByPathAndSaidInTheScenario) {
+  // The clip's directory says neither "dut" nor "citr": by default CITR, the golf cart at 29.97 fps.
+  const ClipFiles c = standard_clip("dataset");
+  const auto citr = data::import_scenario(config(c, "replay"));
+  EXPECT_EQ(citr["recording"]["source"]["dataset"], "citr");
+  EXPECT_EQ(citr["recording"]["source"]["dataset_from"], "the path");
+  EXPECT_DOUBLE_EQ(citr["vehicle"]["length"].get<double>(), 2.2);
+  // --dataset dut: the DUT car, and DUT's frame rate stretches the same frames' clock.
+  auto cfg = config(c, "replay");
+  cfg.vci.dataset = "dut";
+  const auto dut = data::import_scenario(cfg);
+  EXPECT_EQ(dut["recording"]["source"]["dataset"], "dut");
+  EXPECT_EQ(dut["recording"]["source"]["dataset_from"], "--dataset");
+  EXPECT_DOUBLE_EQ(dut["vehicle"]["length"].get<double>(), 4.5);
+  EXPECT_DOUBLE_EQ(dut["vehicle"]["width"].get<double>(), 1.8);
+  const double t_citr = citr["recording"]["human_travel_time_s"].get<double>();
+  const double t_dut = dut["recording"]["human_travel_time_s"].get<double>();
+  EXPECT_GT(t_dut, t_citr * 1.1);  // 29.97 / 23.976 = 1.25 times the seconds per frame
+  // --fps overrides the set's frame rate: half the rate, twice the time.
+  cfg = config(c, "replay");
+  cfg.vci.fps = kFps / 2;
+  const auto slow = data::import_scenario(cfg);
+  EXPECT_NEAR(slow["recording"]["human_travel_time_s"].get<double>(), 2 * t_citr, 0.7);
+  cfg.vci.fps = -1;
+  expect_refused(cfg, "--fps");
+  cfg = config(c, "replay");
+  cfg.vci.dataset = "eth";
+  expect_refused(cfg, "--dataset eth");
+}
+
+TEST(Import, VciColumnsAreReadByTheirHeaderNames) {
+  ClipFiles c = standard_clip("columns");
+  const auto before = data::import_scenario(config(c, "replay"));
+  {  // the same rows with the columns in another order and one more column
+    std::ofstream out(c.ped_file());
+    out.precision(17);
+    out << "frame,x_est,id,note,vy_est,vx_est,y_est,label\n";
+    for (const auto& [id, rows] : c.people) {
+      for (const auto& r : rows) out << r.frame << "," << r.x << "," << id << ",hi,0.2,0.1," << r.y << ",ped\n";
+    }
+  }
+  const auto after = data::import_scenario(config(c, "replay"));
+  EXPECT_EQ(before["crowd"], after["crowd"]);
+  {
+    std::ofstream out(c.ped_file());
+    out << "id,frame,label,x_est,y_est,vx_est\n1,0,ped,0,0,0\n";
+  }
+  expect_refused(config(c, "replay"), "no column 'vy_est'");
+}
+
 TEST(Import, RefusesClipsThatCannotBeAScenario) {
   {
     ClipFiles c = standard_clip("novehicle");

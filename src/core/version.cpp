@@ -1,0 +1,9 @@
+#include "core/version.h"
+
+#include "porca_build_version.h"
+
+namespace porca::core {
+
+const char* build_version() { return PORCA_BUILD_VERSION; }
+
+}  // namespace porca::core
