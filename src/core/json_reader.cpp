@@ -1,5 +1,6 @@
 #include "core/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -79,7 +80,16 @@ JsonValue JsonValue::child(const nlohmann::json& value, std::string path) const 
 std::string JsonValue::describe() const {
   // Containers by their shape (dumping one would walk all of it), scalars as written.
   if (value_->is_object()) return "{...} (an object with " + std::to_string(value_->size()) + " keys)";
-  if (value_->is_array()) return "[...] (an array of " + std::to_string(value_->size()) + ")";
+  if (value_->is_array()) {
+    // A point or a box reads best as written: short arrays of numbers in full.
+    const bool short_numbers = value_->size() <= 4 && std::all_of(value_->begin(), value_->end(), [](const auto& e) {
+      return e.is_number() || (e.is_array() && e.size() <= 2 && std::all_of(e.begin(), e.end(), [](const auto& x) {
+                                 return x.is_number();
+                               }));
+    });
+    if (short_numbers) return value_->dump();
+    return "[...] (an array of " + std::to_string(value_->size()) + ")";
+  }
   std::string s = value_->dump();
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
@@ -112,11 +122,52 @@ bool JsonValue::has(const std::string& key) const {
   return value_->is_object() && value_->contains(key);
 }
 
+namespace {
+
+/// Levenshtein distance, capped: only small ones matter (a typo, not another word).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The one of `candidates` `key` is most likely a misspelling of (at most 2 edits, and fewer than
+/// half its letters), or empty.
+std::string nearest(const std::string& key, const std::set<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(key, c);
+    if (d < best_distance && 2 * d < std::max(key.size(), c.size())) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 JsonValue JsonValue::at(const std::string& key) {
   if (!value_->is_object()) fail("an object");
   read_.insert(key);
   const auto it = value_->find(key);
   if (it == value_->end()) {
+    // A key that is here but unknown, and a typo away from the missing one, is the likely cause.
+    for (const auto& [k, v] : value_->items()) {
+      if (read_.count(k) || nearest(k, {key}).empty()) continue;
+      throw InputError(file_ + ": " + path_ + "/" + escape_pointer(k) + ": unknown key '" + k + "', did you mean '" +
+                       key + "'? (a required key)");
+    }
     throw InputError(file_ + ": " + (path_.empty() ? "/" : path_) + ": missing required key '" +
                      key + "'");
   }
@@ -142,8 +193,9 @@ void JsonValue::finish() const {
         throw InputError(flags_->prefix + key + "=" + (t == flags_->texts.end() ? v.dump() : t->second) +
                          ": unknown parameter (its parameters: " + known + ")");
       }
-      throw InputError(file_ + ": " + path_ + "/" + escape_pointer(key) + ": unknown key '" + key +
-                       "' (known here: " + known + ")");
+      const std::string guess = nearest(key, read_);
+      throw InputError(file_ + ": " + path_ + "/" + escape_pointer(key) + ": unknown key '" + key + "'" +
+                       (guess.empty() ? "" : ", did you mean '" + guess + "'?") + " (known here: " + known + ")");
     }
   }
 }

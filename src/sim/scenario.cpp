@@ -176,6 +176,7 @@ Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
   Scenario s;
   s.file = file;
   s.name = name;
+  if (auto schema = root.find("$schema")) (void)schema->string();  // for editors; a string, else ignored
   scenario_fields().read(root, s);
 
   check_vehicle_start(s, file);

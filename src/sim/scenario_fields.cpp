@@ -317,8 +317,9 @@ FieldTable<CrowdSpec> crowd_fields(const Scenario& context) {
                 [](CrowdSpec& c, const std::string& w) {
                   c.at_goal = w == "stop" ? AtGoal::kStop : w == "exit" ? AtGoal::kExit : AtGoal::kNewGoal;
                 },
-                "on reaching its goal a pedestrian stands (the stop intention), walks to another goal chosen "
-                "uniformly (needs >= 2 goals), or leaves the scene (recorded crowds)")
+                "on reaching its goal a pedestrian stands (the stop intention), walks to another of its own goals "
+                "chosen uniformly (a generator's goals; every goal for an explicit pedestrian; one who has no other "
+                "stands; needs >= 2 goals), or leaves the scene (recorded crowds)")
           .then([goal_count](JsonValue& o, const CrowdSpec& c) {
             if (c.at_goal == AtGoal::kNewGoal && goal_count < 2) {
               o.at("at_goal").fail("\"stop\" (\"new_goal\" needs at least two goals)");
@@ -428,8 +429,12 @@ const FieldTable<Scenario>& world_fields() {
   return table;
 }
 
+std::string format_point(const Vec2& p) { return "[" + format_double(p.x()) + ", " + format_double(p.y()) + "]"; }
+
 void check_inside_world(JsonValue v, const Scenario& s, const Vec2& p) {
-  if (!s.bounds.contains(p)) v.fail("a goal inside /world/bounds");
+  if (!s.bounds.contains(p)) {
+    v.fail("a goal inside /world/bounds [" + format_point(s.bounds.min) + ", " + format_point(s.bounds.max) + "]");
+  }
   if (inside_any_obstacle(s.obstacles, p)) v.fail("a goal outside every obstacle");
 }
 
@@ -533,6 +538,8 @@ double scenario_value(const Scenario& scenario, const std::string& field) {
 nlohmann::json scenario_schema() {
   json s = object_schema(scenario_fields().specs(), "A porca scenario file (docs/SCENARIOS.md)");
   s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  // A file may name its schema, for editors' completion (parse_scenario reads and ignores it).
+  s["properties"]["$schema"] = {{"type", "string"}, {"description", "the schema this file follows (ignored by porca)"}};
   return s;
 }
 

@@ -90,6 +90,7 @@ std::vector<Pedestrian> generate_crowd(const Scenario& s, Rng& rng) {
                          " pedestrians fit in the region with radius and min_gap clear of "
                          "obstacles, the vehicle and each other");
       }
+      p.goals = &gen.goals;
       const bool stop = gen.stop_fraction > 0 && rng.uniform() < gen.stop_fraction;
       p.intention = stop ? kStopIntention
                          : gen.goals[static_cast<std::size_t>(rng.below(gen.goals.size()))];
@@ -233,6 +234,23 @@ void World::update_presence() {
   }
 }
 
+int World::next_goal(const Pedestrian& p, Rng& rng) const {
+  // Uniformly among the person's own goals other than the one reached (for every goal of the
+  // scenario: one draw of below(n - 1), the others in index order).
+  const std::size_t n_all = scenario_->goals.size();
+  const std::size_t n = p.goals ? p.goals->size() : n_all;
+  const auto own = [&](std::size_t k) { return p.goals ? (*p.goals)[k] : static_cast<int>(k); };
+  std::size_t here = n;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (own(k) == p.intention) here = k;
+  }
+  const std::size_t others = here < n ? n - 1 : n;
+  if (others == 0) return kStopIntention;
+  std::size_t k = static_cast<std::size_t>(rng.below(others));
+  if (here < n && k >= here) ++k;
+  return own(k);
+}
+
 void World::update_preferred_velocities(Rng& rng) {
   const double dt = scenario_->simulation.physics_dt();
   const auto& crowd = scenario_->crowd;
@@ -269,12 +287,12 @@ void World::update_preferred_velocities(Rng& rng) {
         p.agent.pref_velocity = Vec2::Zero();
         continue;
       }
-      // A new goal, uniformly among the others.
-      const auto n = scenario_->goals.size();
-      auto next = static_cast<int>(rng.below(n - 1));
-      if (next >= p.intention) ++next;
-      p.intention = next;
-      goal = scenario_->goals[static_cast<std::size_t>(next)];
+      p.intention = next_goal(p, rng);
+      if (p.intention == kStopIntention) {  // a generator with this one goal: the walk is over
+        p.agent.pref_velocity = Vec2::Zero();
+        continue;
+      }
+      goal = scenario_->goals[static_cast<std::size_t>(p.intention)];
     }
     p.agent.pref_velocity = models::preferred_velocity_toward(p.agent.position, goal, p.pref_speed, dt);
     if (crowd.noise > 0) {

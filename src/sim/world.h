@@ -48,6 +48,9 @@ struct Pedestrian {
   bool present = true;
   double appear_s = 0.0;     ///< s: enters the scene then (PedestrianSpec::appear_s).
   bool entered = true;       ///< Has appeared (and may have left since).
+  /// The goals `at_goal: new_goal` chooses among: the generator's own (owned by the scenario), or
+  /// null for every goal of the scenario (an explicit pedestrian).
+  const std::vector<int>* goals = nullptr;
   /// A replayed person's recording (owned by the scenario), or null for a simulated one.
   const std::vector<TrackSample>* track = nullptr;
 };
@@ -104,6 +107,8 @@ class World {
     bool judged = false;  ///< Counted (as a contact, and maybe a collision) already.
   };
   void update_preferred_velocities(Rng& rng);
+  /// The goal `at_goal: new_goal` sends `p` to next (kStopIntention when it has no other).
+  int next_goal(const Pedestrian& p, Rng& rng) const;
   void measure_contacts(const models::VehicleSweep& sweep, double speed);
   void measure_vehicle_contacts(double speed);
   /// Replayed people to their recorded places at time_; arrivals and departures.

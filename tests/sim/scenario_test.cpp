@@ -121,5 +121,41 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"PedestrianOffMap", [](json& j) { j["crowd"]["pedestrians"][0]["position"] = json::array({50, 0}); },
                 "/crowd/pedestrians/0/position"}));
 
+std::string error_of(const std::function<void(json&)>& mutate) {
+  json j = valid();
+  mutate(j);
+  try {
+    (void)scenario_from(j, "bad");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(Scenario, AMisspeltKeyIsNamedWithTheKeyItResembles) {
+  // A required key misspelt: the typo is named, not the key as missing.
+  EXPECT_NE(error_of([](json& j) {
+              auto& g = j["crowd"]["generators"][0];
+              g["cout"] = g["count"];
+              g.erase("count");
+            }).find("/crowd/generators/0/cout: unknown key 'cout', did you mean 'count'?"),
+            std::string::npos);
+  // An optional one: the suggestion beside the list of known keys.
+  EXPECT_NE(error_of([](json& j) { j["vehicle"]["max_sped"] = 1; }).find("did you mean 'max_speed'?"), std::string::npos);
+  // Nothing close: no guess.
+  EXPECT_EQ(error_of([](json& j) { j["vehicle"]["colour"] = "red"; }).find("did you mean"), std::string::npos);
+}
+
+TEST(Scenario, AFileMayNameItsSchema) {
+  EXPECT_EQ(error_of([](json& j) { j["$schema"] = "../docs/scenario.schema.json"; }), "accepted");
+  EXPECT_NE(error_of([](json& j) { j["$schema"] = 3; }).find("/$schema"), std::string::npos);
+}
+
+TEST(Scenario, AGoalOutsideTheWorldShowsTheGoalAndTheBounds) {
+  const std::string m = error_of([](json& j) { j["goals"][0] = json::array({500, 0}); });
+  EXPECT_NE(m.find("[500,0]"), std::string::npos) << m;
+  EXPECT_NE(m.find("/world/bounds [["), std::string::npos) << m;
+}
+
 }  // namespace
 }  // namespace porca::testing

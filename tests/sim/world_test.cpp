@@ -2,6 +2,8 @@
 // determinism.
 #include <cmath>
 #include <functional>
+#include <map>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -202,6 +204,32 @@ TEST(World, PedestriansNeverOverlapStaticObstacles) {
     }
   }
   EXPECT_GT(checked, 60 * 170);
+}
+
+TEST(World, NewGoalsAreChosenAmongTheGeneratorsOwnGoals) {
+  // Two groups shuttle between their own goals, west (0, 1) and east (2, 3); a third group has one
+  // goal and stands once there. Nobody ever heads for another group's goal.
+  json j = corridor_json(json::parse(R"({
+    "model": "porca", "noise": 0, "at_goal": "new_goal", "goal_radius": 0.6,
+    "generators": [{"region": [[-3, -6], [2, -2]], "count": 6, "goals": [0, 1], "start_moving": true},
+                   {"region": [[12, 2], [18, 6]], "count": 6, "goals": [2, 3], "start_moving": true},
+                   {"region": [[4, -6], [10, -3]], "count": 3, "goals": [4]}]})"));
+  j["goals"] = json::parse("[[-3, -5], [2, -5], [13, 5], [18, 5], [8, -5]]");
+  j["vehicle"]["start"]["position"] = json::array({6, 6});
+  j["vehicle"]["goal"] = json::array({7, 6});
+  j["path"]["waypoints"] = json::parse("[[6, 6], [7, 6]]");
+  j["simulation"]["time_limit"] = 40;
+  const auto s = scenario_from(j);
+  FixedSpeed planner(0.0);
+  std::map<int, std::set<int>> intentions;  // generator -> intentions seen
+  sim::TrialOptions opts;
+  opts.on_step = [&](const sim::World& w) {
+    for (const auto& p : w.pedestrians()) intentions[p.id < 6 ? 0 : p.id < 12 ? 1 : 2].insert(p.intention);
+  };
+  sim::run_trial(sim::compile(s), planner, sim::waypoint_path(s), 3, opts);
+  EXPECT_EQ(intentions[0], (std::set<int>{0, 1}));  // both goals reached in turn
+  EXPECT_EQ(intentions[1], (std::set<int>{2, 3}));
+  EXPECT_EQ(intentions[2], (std::set<int>{4, sim::kStopIntention}));
 }
 
 TEST(World, TheStopIntentionStandsUntilTheVehicleComesCloseThenStepsAside) {
