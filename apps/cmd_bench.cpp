@@ -38,18 +38,30 @@ std::vector<std::string> split_list(const std::vector<std::string>& items, const
   return out;
 }
 
+/// One cell: the value with `decimals`, or "-" when no trial counted (no success to time).
+std::string cell(const nlohmann::json& x, int width, int decimals, bool& blank) {
+  char buf[64];
+  if (x.is_null()) {
+    blank = true;
+    std::snprintf(buf, sizeof buf, "%*s", width, "-");
+  } else {
+    std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, x.get<double>());
+  }
+  return buf;
+}
+
 void print_table(const nlohmann::json& summary) {
   std::cout << "scenario            planner               trials  success  collision  travel_s  accel/decel\n";
+  bool blank = false;
   for (const auto& r : summary["rows"]) {
-    char line[256];
-    const auto v = [](const nlohmann::json& x) { return x.is_null() ? NAN : x.get<double>(); };
-    std::snprintf(line, sizeof line, "%-19s %-21s %6lld  %7.3f  %9.3f  %8.2f  %11.1f\n",
-                  r["scenario"].get<std::string>().c_str(), r["planner"].get<std::string>().c_str(),
-                  r["trials"].get<long long>(), v(r["success_rate"]["value"]),
-                  v(r["collision_rate"]["value"]), v(r["travel_time_s"]["value"]),
-                  v(r["accel_decel"]["value"]));
-    std::cout << line;
+    char head[128];
+    std::snprintf(head, sizeof head, "%-19s %-21s %6lld", r["scenario"].get<std::string>().c_str(),
+                  r["planner"].get<std::string>().c_str(), r["trials"].get<long long>());
+    std::cout << head << "  " << cell(r["success_rate"]["value"], 7, 3, blank) << "  "
+              << cell(r["collision_rate"]["value"], 9, 3, blank) << "  " << cell(r["travel_time_s"]["value"], 8, 2, blank)
+              << "  " << cell(r["accel_decel"]["value"], 11, 1, blank) << "\n";
   }
+  if (blank) std::cout << "-: no successful trial (collision rate, travel time and accel/decel count successes only)\n";
 }
 
 }  // namespace
@@ -145,13 +157,20 @@ void add_bench_commands(CLI::App& app) {
     bool force = false;
   };
   auto pd = std::make_shared<PlotOptions>();
-  CLI::App* pl = app.add_subcommand("plot", "Draw a bench directory's summary as SVG, one file per metric");
-  pl->add_option("dir", pd->dir, "A porca bench output directory")->required();
+  CLI::App* pl = app.add_subcommand("plot", "Draw a bench or sweep directory's results as SVG, one file per metric");
+  pl->add_option("dir", pd->dir, "A porca bench or porca sweep output directory")->required();
   pl->add_option("--out", pd->out, "Where to write the SVGs (default DIR/plots)");
   pl->add_flag("--force", pd->force, "Overwrite SVGs that exist");
   pl->callback([pd] {
-    const std::string file = (std::filesystem::path(pd->dir) / "summary.json").string();
-    viz::plot_summary(read_json_file(file), pd->out.empty() ? pd->dir + "/plots" : pd->out, file, pd->force);
+    const std::filesystem::path dir(pd->dir);
+    const std::string out = pd->out.empty() ? pd->dir + "/plots" : pd->out;
+    std::error_code ec;
+    if (!std::filesystem::exists(dir / "summary.json", ec) && std::filesystem::exists(dir / "sweep.json", ec)) {
+      viz::plot_sweep(read_json_file((dir / "sweep.json").string()), out, pd->force);
+      return;
+    }
+    const std::string file = (dir / "summary.json").string();
+    viz::plot_summary(read_json_file(file), out, file, pd->force);
   });
 
   auto cr = std::make_shared<std::pair<std::string, std::string>>();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <map>
 #include <set>
 
 #include "bench/bench.h"
@@ -78,6 +79,29 @@ std::vector<Combination> combinations(const std::vector<Axis>& axes, const std::
     while (a > 0 && ++idx[a - 1] == axes[a - 1].values.size()) idx[--a] = 0;
     if (a == 0) return out;
   }
+}
+
+/// What `planner`'s trials in `combo` depend on: the values of the axes that name it, of every
+/// scenario field swept, and, for a planner matched to another in the run (Const-Speed to
+/// POMDP-PORCA's speed), that planner's too. Combinations with the same key give the same trials,
+/// so each key runs once.
+std::string planner_key(const std::string& planner, const Combination& combo, const std::vector<Axis>& axes,
+                        const SweepConfig& c) {
+  std::string key;
+  for (const auto& a : axes) {
+    if (a.scenario_field || a.name.substr(0, a.name.find('.')) == planner) {
+      key += a.name + "=" + combo.axes[a.name].get<std::string>() + ";";
+    }
+  }
+  const auto& m = planners::planner_spec(planner).matched;
+  if (m && std::find(c.planners.begin(), c.planners.end(), m->to) != c.planners.end()) {
+    const std::string own = planner + "." + m->param;
+    const auto named = [&](const std::string& item) { return item.substr(0, item.find('=')) == own; };
+    const bool given = std::any_of(c.fixed.begin(), c.fixed.end(), named) ||
+                       std::any_of(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == own; });
+    if (!given) key += "matched:" + planner_key(m->to, combo, axes, c);
+  }
+  return key;
 }
 
 }  // namespace
@@ -156,33 +180,53 @@ nlohmann::json run_sweep(const SweepConfig& c) {
     write_file_atomically(request_file.string(), sweep.dump(2) + "\n");
   }
   sweep["rows"] = nlohmann::json::array();
+  // Each planner's rows by its key (planner_key): a planner no swept value touches runs once.
+  std::map<std::pair<std::string, std::string>, std::pair<nlohmann::json, std::size_t>> done;
   for (std::size_t k = 0; k < combos.size(); ++k) {
-    BenchConfig b;
-    b.scenarios = {file};
-    b.planners = c.planners;
-    b.trials = c.trials;
-    b.threads = c.threads;
-    b.seed = c.seed;
-    b.params = combos[k].params;
-    b.set = combos[k].set;
-    b.progress = c.progress;
-    b.extra = {{"sweep", combos[k].axes}};
-    b.out = (fs::path(c.out) / ("combo-" + std::to_string(k))).string();
-    b.resume = c.resume && fs::exists(fs::path(b.out) / "manifest.json", ec);
-    if (c.progress) std::cerr << "porca sweep: combination " << k + 1 << "/" << combos.size() << " " << combos[k].axes.dump() << "\n";
-    const auto summary = run_bench(b);
-    for (auto row : summary["rows"]) {
+    std::vector<std::string> to_run;
+    for (const auto& p : c.planners) {
+      if (!done.count({p, planner_key(p, combos[k], axes, c)})) to_run.push_back(p);
+    }
+    if (c.progress) {
+      std::cerr << "porca sweep: combination " << k + 1 << "/" << combos.size() << " " << combos[k].axes.dump()
+                << (to_run.empty() ? " (every planner's trials as before)" : "") << "\n";
+    }
+    if (!to_run.empty()) {
+      BenchConfig b;
+      b.scenarios = {file};
+      b.planners = to_run;
+      b.trials = c.trials;
+      b.threads = c.threads;
+      b.seed = c.seed;
+      for (const auto& item : combos[k].params) {  // only the parameters of the planners run
+        if (std::find(to_run.begin(), to_run.end(), item.substr(0, item.find('.'))) != to_run.end()) b.params.push_back(item);
+      }
+      b.set = combos[k].set;
+      b.progress = c.progress;
+      b.extra = {{"sweep", combos[k].axes}};
+      b.out = (fs::path(c.out) / ("combo-" + std::to_string(k))).string();
+      b.resume = c.resume && fs::exists(fs::path(b.out) / "manifest.json", ec);
+      const auto summary = run_bench(b);
+      for (const auto& row : summary["rows"]) {
+        const std::string p = row.at("planner").get<std::string>();
+        done[{p, planner_key(p, combos[k], axes, c)}] = {row, k};
+      }
+    }
+    for (const auto& p : c.planners) {
+      const auto& [summary_row, ran_in] = done.at({p, planner_key(p, combos[k], axes, c)});
+      nlohmann::json row = summary_row;
       row["axes"] = combos[k].axes;
       nlohmann::json params = nlohmann::json::object(), set = nlohmann::json::object();
       for (const auto& a : axes) (a.scenario_field ? set : params)[a.name] = combos[k].axes[a.name];
       row["params"] = params;
       row["set"] = set;
+      row["run_in"] = "combo-" + std::to_string(ran_in);  // where its trials are (shared when untouched)
       sweep["rows"].push_back(row);
     }
   }
   write_file_atomically((fs::path(c.out) / "sweep.json").string(), sweep.dump(2) + "\n");
   write_file_atomically((fs::path(c.out) / "sweep.csv").string(), sweep_csv(sweep));
-  if (axes.size() == 1) viz::plot_sweep(sweep, (fs::path(c.out) / "plots").string());
+  viz::plot_sweep(sweep, (fs::path(c.out) / "plots").string());
   return sweep;
 }
 

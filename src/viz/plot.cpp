@@ -106,15 +106,49 @@ struct Canvas {
         << "\" y2=\"" << y(*m.hi) << "\" stroke=\"black\"/><line x1=\"" << x - 3 << "\" x2=\"" << x + 3
         << "\" y1=\"" << y(*m.lo) << "\" y2=\"" << y(*m.lo) << "\" stroke=\"black\"/>\n";
   }
+  /// Room for a legend of `entries` names (several lines when they do not fit on one).
+  void make_room_for(std::size_t entries, double width) {
+    entry_width = width;
+    per_line = std::max<std::size_t>(1, static_cast<std::size_t>((W - left) / entry_width));
+    const std::size_t lines = (entries + per_line - 1) / per_line;
+    if (lines > 1) {
+      H += 16.0 * static_cast<double>(lines - 1);
+      bottom += 16.0 * static_cast<double>(lines - 1);
+    }
+  }
+  double entry_width = 130.0;
+  std::size_t per_line = 100;
   void legend(const std::vector<std::string>& names) {
     for (std::size_t pi = 0; pi < names.size(); ++pi) {
-      const double lx = left + 130.0 * static_cast<double>(pi);
-      svg << "<rect x=\"" << lx << "\" y=\"" << H - 22 << "\" width=\"10\" height=\"10\" fill=\"" << kColors[pi % 6]
-          << "\"/><text x=\"" << lx + 14 << "\" y=\"" << H - 13 << "\">" << esc(names[pi]) << "</text>\n";
+      const double lx = left + entry_width * static_cast<double>(pi % per_line);
+      const double ly = H - 22 - 16.0 * static_cast<double>((names.size() - 1) / per_line - pi / per_line);
+      svg << "<rect x=\"" << lx << "\" y=\"" << ly << "\" width=\"10\" height=\"10\" fill=\"" << kColors[pi % 6]
+          << "\"/><text x=\"" << lx + 14 << "\" y=\"" << ly + 9 << "\">" << esc(names[pi]) << "</text>\n";
+    }
+    if (marked_empty) {
+      svg << "<text x=\"" << W - right << "\" y=\"" << H - 36 << "\" text-anchor=\"end\" fill=\"#555\">"
+          << "n/a: no trial counted (e.g. no success to time)</text>\n";
     }
   }
   void set_scale(const std::string& key, double data_max) {
-    ymax = key.find("rate") != std::string::npos ? 1.0 : (data_max > 0 ? data_max : 1.0);
+    ymax = key.find("rate") != std::string::npos ? 1.0 : nice_top(data_max);
+  }
+  /// The axis top for `data_max`: four ticks of 1, 2, 2.5 or 5 times a power of ten, so that the
+  /// labels read 10 / 20 / 30 / 40, not 10.36 / 20.71 / 31.07.
+  static double nice_top(double data_max) {
+    if (!(data_max > 0)) return 1.0;
+    const double raw = data_max / 4;
+    const double power = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+      if (m * power >= raw * (1 - 1e-12)) return 4 * m * power;
+    }
+    return 40 * power;
+  }
+  bool marked_empty = false;
+  /// A bar with nothing to show (no trial counted): a labelled mark, explained under the legend.
+  void empty_mark(double x) {
+    svg << "<text x=\"" << x << "\" y=\"" << y(0) - 4 << "\" text-anchor=\"middle\" fill=\"#555\">n/a</text>\n";
+    marked_empty = true;
   }
   void write(const fs::path& file, Replace replace = Replace::kAllowed) {
     svg << "</svg>\n";
@@ -175,7 +209,7 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
           const Value m = metric(r, key, source);
           const double x = gx + bar * (0.75 + static_cast<double>(pi));
           if (!m.v) {
-            c.svg << "<text x=\"" << x + bar / 2 << "\" y=\"" << c.y(0) - 4 << "\" text-anchor=\"middle\">-</text>\n";
+            c.empty_mark(x + bar / 2);
             continue;
           }
           c.svg << "<rect x=\"" << x << "\" y=\"" << c.y(*m.v) << "\" width=\"" << bar * 0.9 << "\" height=\""
@@ -189,7 +223,12 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
   }
 }
 
-void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir) {
+void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir, bool force) {
+  if (!sweep.is_object() || !sweep.contains("axes") || !sweep["axes"].is_array() || sweep["axes"].empty() ||
+      !sweep.contains("rows") || !sweep["rows"].is_array()) {
+    throw InputError(out_dir + ": sweep.json: expected {\"axes\": [...], \"rows\": [...]} (a porca sweep)");
+  }
+  // The first axis along x; a line per planner and combination of the other axes' values.
   const auto& axis = sweep.at("axes").at(0);
   const std::string name = axis.at("name");
   std::vector<std::string> values;
@@ -207,12 +246,31 @@ void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir) {
     for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = static_cast<double>(i);
   }
   const double xmin = *std::min_element(xs.begin(), xs.end()), xmax = *std::max_element(xs.begin(), xs.end());
-  std::vector<std::string> planners;
-  for (const auto& r : sweep.at("rows")) add_unique(planners, r.at("planner").get<std::string>());
+  const auto series_of = [&](const nlohmann::json& r) {
+    std::string label = r.at("planner").get<std::string>();
+    for (std::size_t a = 1; a < sweep["axes"].size(); ++a) {
+      const std::string other = sweep["axes"][a].at("name");
+      label += (a == 1 ? " " : ", ") + other + "=" + r.at("axes").at(other).get<std::string>();
+    }
+    return label;
+  };
+  std::vector<std::string> series;
+  for (const auto& r : sweep.at("rows")) add_unique(series, series_of(r));
+  if (!force) {
+    for (const auto& [key, title] : plotted(sweep["rows"])) {
+      std::error_code exists;
+      const fs::path file = fs::path(out_dir) / (key + ".svg");
+      if (fs::exists(fs::symlink_status(file, exists))) {
+        throw InputError(file.string() + ": exists (use --force to overwrite the plots)");
+      }
+    }
+  }
   std::error_code ec;
   fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir + ": cannot create the directory (" + ec.message() + ")");
   for (const auto& [key, title] : plotted(sweep["rows"])) {
     Canvas c;
+    c.make_room_for(series.size(), sweep["axes"].size() > 1 ? 230.0 : 130.0);
     double data_max = 0.0;
     for (const auto& r : sweep["rows"]) {
       const Value m = metric(r, key, "sweep.json");
@@ -230,24 +288,25 @@ void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir) {
     }
     c.svg << "<text x=\"" << (c.W + c.left) / 2 << "\" y=\"" << c.H - c.bottom + 34 << "\" text-anchor=\"middle\">"
           << esc(name) << "</text>\n";
-    for (std::size_t pi = 0; pi < planners.size(); ++pi) {
+    for (std::size_t si = 0; si < series.size(); ++si) {
       std::string points;
       for (std::size_t i = 0; i < values.size(); ++i) {
         for (const auto& r : sweep["rows"]) {
-          if (r["planner"] != planners[pi] || r["axes"][name] != values[i]) continue;
+          if (series_of(r) != series[si] || r["axes"][name] != values[i]) continue;
           const Value m = metric(r, key, "sweep.json");
           if (!m.v) continue;
-          const double x = x_of(xs[i]) + 3.0 * (static_cast<double>(pi) - 0.5 * static_cast<double>(planners.size()));
+          const double x = x_of(xs[i]) + 3.0 * (static_cast<double>(si) - 0.5 * static_cast<double>(series.size()));
           points += std::to_string(x) + "," + std::to_string(c.y(*m.v)) + " ";
-          c.svg << "<circle cx=\"" << x << "\" cy=\"" << c.y(*m.v) << "\" r=\"3\" fill=\"" << kColors[pi % 6] << "\"/>\n";
+          c.svg << "<circle cx=\"" << x << "\" cy=\"" << c.y(*m.v) << "\" r=\"3\" fill=\"" << kColors[si % 6] << "\"/>\n";
           c.interval(x, m);
         }
       }
-      c.svg << "<polyline fill=\"none\" stroke=\"" << kColors[pi % 6] << "\" stroke-width=\"1.5\" points=\"" << points
-            << "\"/>\n";
+      // Past six series the colours repeat: dashes tell them apart.
+      c.svg << "<polyline fill=\"none\" stroke=\"" << kColors[si % 6] << "\" stroke-width=\"1.5\""
+            << (si >= 6 ? " stroke-dasharray=\"6 3\"" : "") << " points=\"" << points << "\"/>\n";
     }
-    c.legend(planners);
-    c.write(fs::path(out_dir) / (key + ".svg"));
+    c.legend(series);
+    c.write(fs::path(out_dir) / (key + ".svg"), force ? Replace::kAllowed : Replace::kNever);
   }
 }
 

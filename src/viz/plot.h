@@ -15,8 +15,9 @@ namespace porca::viz {
 void plot_summary(const nlohmann::json& summary, const std::string& out_dir, const std::string& source,
                   bool force = false);
 
-/// For a sweep over one axis: one line chart per metric against the axis' values (numeric axes
-/// to scale, others evenly spaced), a line per planner with 95% intervals, in out_dir.
-void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir);
+/// For a sweep: one line chart per metric against the first axis' values (numeric axes to scale,
+/// others evenly spaced), a line per planner and combination of the other axes' values, with 95%
+/// intervals, in out_dir. Without `force`, an SVG that exists already is an InputError first.
+void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir, bool force = true);
 
 }  // namespace porca::viz

@@ -1,7 +1,9 @@
 // porca bench / sweep / plot / check-regression through the command line.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -181,6 +183,70 @@ TEST(SweepCli, RunsTheCartesianProduct) {
   EXPECT_EQ(seen.size(), 6u);
   const std::string csv = read_text(dir.file("s/sweep.csv"));
   EXPECT_EQ(csv.rfind("reactive.d_near,reactive.d_far,scenario,planner", 0), 0u);
+}
+
+TEST(SweepCli, TwoAxesArePlottedAndAPlannerNoAxisTouchesRunsOncePerValueItSees) {
+  TempDir dir;
+  const auto r = run_porca("sweep --scenario " + std::string(PORCA_SOURCE_DIR) +
+                           "/scenarios/oncoming_crowd.json --planners reactive,const-speed --param reactive.d_near=1,2 "
+                           "--set crowd.generators.0.count=10,20 --trials 2 --out " + dir.file("s"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(read_text(dir.file("s/sweep.json")));
+  ASSERT_EQ(s["rows"].size(), 8u);  // 2 x 2 combinations x 2 planners
+  // Const-Speed depends on the crowd's count, not on Reactive's d_near: it ran in two
+  // combinations (one per count), and its rows for the other d_near are those trials.
+  std::map<std::string, std::set<std::string>> ran;  // count -> where const-speed ran
+  for (const auto& row : s["rows"]) {
+    if (row["planner"] == "const-speed") ran[row["set"]["crowd.generators.0.count"]].insert(row["run_in"].get<std::string>());
+  }
+  ASSERT_EQ(ran.size(), 2u);
+  for (const auto& [count, where] : ran) EXPECT_EQ(where.size(), 1u) << count;
+  int benches_with_const_speed = 0;
+  for (int k = 0; k < 4; ++k) {
+    const auto m = nlohmann::json::parse(read_text(dir.file("s/combo-" + std::to_string(k) + "/manifest.json")));
+    const auto planners = m["config"]["planners"];
+    benches_with_const_speed += std::count(planners.begin(), planners.end(), "const-speed");
+  }
+  EXPECT_EQ(benches_with_const_speed, 2);
+  // Plots for two axes: a line per planner and count.
+  const std::string svg = read_text(dir.file("s/plots/success_rate.svg"));
+  EXPECT_NE(svg.find("reactive crowd.generators.0.count=20"), std::string::npos);
+  // porca plot reads a sweep directory too, and needs --force to replace what is there.
+  EXPECT_EQ(run_porca("plot " + dir.file("s")).status, 2);
+  const auto again = run_porca("plot " + dir.file("s") + " --force");
+  EXPECT_EQ(again.status, 0) << again.err;
+}
+
+TEST(PlotCli, AxisTicksAreRoundAndAnEmptyBarIsExplained) {
+  TempDir dir;
+  ASSERT_EQ(run_porca("bench --quiet --scenarios " + std::string(PORCA_SOURCE_DIR) +
+                      "/scenarios/stationary_crowd.json --planners reactive --trials 2 --out " + dir.file("b")).status, 0);
+  ASSERT_EQ(run_porca("plot " + dir.file("b")).status, 0);
+  const std::string svg = read_text(dir.file("b/plots/travel_time_s.svg"));
+  EXPECT_NE(svg.find(">n/a</text>"), std::string::npos) << svg;  // Reactive never arrives in the standing crowd
+  EXPECT_NE(svg.find("n/a: no trial counted"), std::string::npos);
+  // Tick labels are multiples of 1, 2, 2.5 or 5 times a power of ten.
+  const std::string oncoming = dir.file("o");
+  ASSERT_EQ(run_porca(kSmall + " --out " + oncoming).status, 0);
+  ASSERT_EQ(run_porca("plot " + oncoming).status, 0);
+  const std::string t = read_text(oncoming + "/plots/travel_time_s.svg");
+  std::size_t pos = 0;
+  int ticks = 0;
+  while ((pos = t.find("text-anchor=\"end\">", pos)) != std::string::npos) {
+    pos += 18;
+    const std::string label = t.substr(pos, t.find('<', pos) - pos);
+    if (label.empty() || !std::isdigit(static_cast<unsigned char>(label[0]))) continue;  // not a tick
+    const double v = std::stod(label);
+    if (ticks > 0) {
+      const double step = v / ticks;
+      const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
+      EXPECT_TRUE(std::fabs(mantissa - 1) < 1e-9 || std::fabs(mantissa - 2) < 1e-9 || std::fabs(mantissa - 2.5) < 1e-9 ||
+                  std::fabs(mantissa - 5) < 1e-9)
+          << label;
+    }
+    ++ticks;
+  }
+  EXPECT_EQ(ticks, 5);
 }
 
 TEST(PlotCli, DrawsOneSvgPerMetric) {
