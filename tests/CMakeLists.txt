@@ -133,3 +133,8 @@ if(PORCA_PYTHON)
     set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 900 ENVIRONMENT "${PORCA_PY_ENV}")
   endforeach()
 endif()
+
+# scripts/fetch-data.sh on local copies: checksums refuse an altered file, the layout is kept, the
+# committed manifest is well formed (and true of a real copy when PORCA_DATA_DIR names one).
+add_test(NAME Data.FetchDataChecksEveryFileAgainstItsChecksum
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/data/fetch_data_test.sh ${PROJECT_SOURCE_DIR})
