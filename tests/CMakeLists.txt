@@ -22,7 +22,7 @@ target_compile_definitions(models_tests PRIVATE
   PORCA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp sim/path_test.cpp sim/files_test.cpp
+add_executable(sim_tests sim/world_test.cpp sim/scenario_test.cpp sim/path_test.cpp sim/files_test.cpp sim/measures_test.cpp
   sim/field_table_test.cpp
   sim/model_spec_test.cpp)
 # The world's tests use the world alone: no planner library (scripted planners in sim_test_util.h).

@@ -2,11 +2,13 @@
 // the paper's Table II first (§VI-B: "a trial is considered as successful if the vehicle reaches
 // its goal within 6 minutes. We computed the average collision rate, travel time and accel/decel
 // number using only the successful trials"), then ours.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "sim/metric_spec.h"
 #include "sim/trial.h"
+#include "sim/trial_meters.h"
 
 namespace porca::sim {
 
@@ -89,8 +91,26 @@ std::vector<MetricSpec> built_in() {
   };
 }
 
+std::vector<MetricSpec> every_built_in() {
+  std::vector<MetricSpec> specs = built_in();
+  const auto time_vs_human = metric(
+      "time_vs_human", "", Over::kSuccessfulTrials, Aggregate::kMean,
+      [](const TrialResult& r) -> Value {
+        if (!r.human_travel_time_s || !r.reached_goal) return std::nullopt;
+        return r.travel_time_s / *r.human_travel_time_s;
+      },
+      "travel time over the recorded human driver's on the same clip (imported clips)", "ours");
+  // After the paper's and the record's: the human driver's time, then what meters measure.
+  const auto at = std::find_if(specs.begin(), specs.end(), [](const MetricSpec& m) { return m.timing; });
+  specs.insert(at, time_vs_human);
+  for (auto& m : trial_meter_specs()) specs.insert(std::find_if(specs.begin(), specs.end(), [](const MetricSpec& x) {
+                                                     return x.timing;
+                                                   }), std::move(m));
+  return specs;
+}
+
 std::vector<const MetricSpec*>& metric_list() {
-  static const std::vector<MetricSpec> specs = built_in();
+  static const std::vector<MetricSpec> specs = every_built_in();
   static std::vector<const MetricSpec*> out = [] {
     std::vector<const MetricSpec*> v;
     for (const auto& s : specs) v.push_back(&s);

@@ -380,6 +380,7 @@ void World::measure_vehicle_contacts(double speed) {
 void World::measure_contacts(const models::VehicleSweep& sweep, double speed) {
   new_collisions_.clear();
   contacts_.clear();
+  overlaps_.clear();
   const bool moving = speed > scenario_->simulation.collision_speed;
   const models::SweptFootprint footprint(sweep);
   double best = std::numeric_limits<double>::infinity();
@@ -395,6 +396,10 @@ void World::measure_contacts(const models::VehicleSweep& sweep, double speed) {
       e = {};
       continue;
     }
+    // The depth exactly (the call above resolves it only below the best so far): rare, cheap.
+    const double depth = -footprint.contact(step_start_[i], p.agent.position, p.agent.radius,
+                                            std::numeric_limits<double>::infinity()).min_clearance;
+    overlaps_.push_back({p.id, depth});
     if (!e.open) e = {};  // a new episode
     // An episode is judged once, at its first moment with the vehicle moving: a contact, and a
     // collision (the paper's sense: the vehicle drives into the pedestrian) if the pedestrian is

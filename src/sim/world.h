@@ -84,9 +84,18 @@ class World {
   /// The contact episodes counted in the last step (collisions included): overlaps at any moment
   /// of the step while the vehicle moved faster than simulation.collision_speed.
   const std::vector<int>& last_contacts() const { return contacts_; }
+  /// The collisions of the last step (what step() returned).
+  const std::vector<int>& last_collisions() const { return new_collisions_; }
   /// Smallest clearance (m) between the footprint and any pedestrian's disc at any moment of the
   /// last step (negative: overlap depth); infinity with no pedestrians.
   double last_min_clearance() const { return last_min_clearance_; }
+  /// Every pedestrian the footprint overlapped at some moment of the last step, moving or not:
+  /// id and the step's deepest overlap (m, > 0), exact (a meter's contact depth).
+  struct Overlap {
+    int id;
+    double depth;
+  };
+  const std::vector<Overlap>& last_overlaps() const { return overlaps_; }
   /// Recorded vehicles (Scenario::recording) our footprint began to overlap in the last step while
   /// moving faster than collision_speed: their ids. Counted apart from pedestrian collisions.
   const std::vector<long long>& last_vehicle_contacts() const { return vehicle_contacts_; }
@@ -128,6 +137,7 @@ class World {
   std::vector<Episode> episodes_;      ///< Per pedestrian (indexed like pedestrians_).
   std::vector<int> new_collisions_;
   std::vector<int> contacts_;
+  std::vector<Overlap> overlaps_;
   double last_min_clearance_ = 0.0;
   std::vector<std::size_t> active_;     ///< Scratch: indices of the present pedestrians.
   std::vector<unsigned char> simulated_;  ///< Scratch: 0 for replayed people (CrowdView::simulated).

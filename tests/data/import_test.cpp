@@ -176,6 +176,26 @@ void expect_refused(const data::ImportConfig& cfg, const std::string& needle) {
   }
 }
 
+TEST(Import, TheHumanDriversComfortIsMeasuredFromTheRecordedDrive) {
+  // The recorded drive holds 1.5 m/s throughout: no acceleration, no jerk.
+  const ClipFiles c = standard_clip("human");
+  const sim::Scenario s = sim::parse_scenario(data::import_scenario(config(c, "replay")), "imported", "clip");
+  const planners::ScenarioContext context(sim::compile(s));
+  auto planner = planners::make_planner("const-speed", context, {});
+  const auto r = sim::run_trial(sim::compile(s), *planner, context.initial_path(), 3);
+  std::optional<double> accel, jerk;
+  for (const auto& [name, value] : r.measures) {
+    if (name == "human_accel_rms") accel = value;
+    if (name == "human_jerk_rms") jerk = value;
+  }
+  ASSERT_TRUE(accel && jerk);
+  EXPECT_NEAR(*accel, 0.0, 1e-9);
+  EXPECT_NEAR(*jerk, 0.0, 1e-9);
+  const auto j = r.to_json();
+  ASSERT_TRUE(r.reached_goal);
+  EXPECT_NEAR(j.at("time_vs_human").get<double>(), r.travel_time_s / *r.human_travel_time_s, 1e-12);
+}
+
 TEST(Import, TheDataSetIsChosenByFlagOrByPathAndSaidInTheScenario) {
   // The clip's directory says neither "dut" nor "citr": by default CITR, the golf cart at 29.97 fps.
   const ClipFiles c = standard_clip("dataset");
