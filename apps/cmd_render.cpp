@@ -1,5 +1,6 @@
 // porca render: draws a trial trace as SVG (viz/render.h); porca replay: one or two traces as
 // an animated, self-contained HTML page (viz/replay.h).
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "viz/render.h"
 #include "viz/replay.h"
+#include "viz/video.h"
 #include "commands.h"
 #include "core/output_file.h"
 #include "sim/crowd_file.h"
@@ -37,14 +39,24 @@ void render(const RenderOptions& o) {
 struct ReplayOptions {
   std::vector<std::string> traces;
   std::string out;
+  std::string video;
+  viz::VideoOptions video_options;
   bool force = false;
 };
 
-void replay(const ReplayOptions& o) {
-  prepare_output_file(o.out, o.force, "-o");
+void replay(ReplayOptions o) {
+  if (o.out.empty() && o.video.empty()) throw InputError("porca replay: give -o PAGE.html, --video FILE.mp4|.gif, or both");
+  if (!o.out.empty()) prepare_output_file(o.out, o.force, "-o");
+  if (!o.video.empty()) prepare_output_file(o.video, o.force, "--video");
   std::vector<viz::ReplayTrace> traces;
   for (const auto& file : o.traces) traces.push_back({read_json_file(file), file});
-  write_file_atomically(o.out, viz::replay_html(traces), o.force ? Replace::kAllowed : Replace::kNever);
+  const std::string page = viz::replay_html(traces);
+  if (!o.video.empty()) {
+    o.video_options.force = o.force;
+    const int frames = viz::write_video(page, o.video, o.video_options);
+    std::cerr << "porca replay: " << o.video << ": " << frames << " frames at " << o.video_options.fps << " fps\n";
+  }
+  if (!o.out.empty()) write_file_atomically(o.out, page, o.force ? Replace::kAllowed : Replace::kNever);
 }
 
 }  // namespace
@@ -66,8 +78,11 @@ void add_render_commands(CLI::App& app) {
   y->add_option("traces", p->traces, "One trace, or two to compare on one time line")
       ->required()
       ->expected(1, 2);
-  y->add_option("-o,--out", p->out, "HTML file to write")->required();
-  y->add_flag("--force", p->force, "Overwrite -o if it exists");
+  y->add_option("-o,--out", p->out, "HTML file to write");
+  y->add_option("--video", p->video, "Also (or instead) a video of the replay: FILE.mp4 (H.264) or FILE.gif, "
+                                     "rendered by headless chromium and encoded by ffmpeg");
+  y->add_option("--fps", p->video_options.fps, "Video frames per second of trial time, in [1, 30] (default 10)");
+  y->add_flag("--force", p->force, "Overwrite -o / --video if they exist");
   y->callback([p] { replay(*p); });
 }
 

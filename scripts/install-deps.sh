@@ -5,7 +5,7 @@ packages=(cmake g++ make libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-
           librsvg2-bin
           libopenmpi-dev openmpi-bin                # porca bench --mpi (found by CMake when present)
           clang libclang-rt-14-dev libomp-dev       # the fuzz targets and the ThreadSanitizer build
-          chromium                                  # the porca replay browser test (headless)
+          chromium ffmpeg                           # porca replay --video, the replay browser test
           pybind11-dev python3-dev python3-numpy    # the Python module (python/, docs/PYTHON.md)
           python3-pytest python3-matplotlib)        # its tests; examples/python plots
 missing=()

@@ -87,6 +87,11 @@ add_test(NAME Distributed.MpiAndShardsEqualOneProcess
 add_test(NAME Replay.BrowserDrawsTheTrace
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/viz/replay_browser_test.py $<TARGET_FILE:porca>)
 set_tests_properties(Replay.BrowserDrawsTheTrace PROPERTIES TIMEOUT 600)
+# porca replay --video (headless chromium, ffmpeg): frame count, and the vehicle moving as the trace
+# says. Release only too.
+add_test(NAME Replay.VideoHasAFramePerStepAndMovesAsTheTrace
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/viz/replay_video_test.py $<TARGET_FILE:porca>)
+set_tests_properties(Replay.VideoHasAFramePerStepAndMovesAsTheTrace PROPERTIES TIMEOUT 600)
 
 # A contributor's proof (CONTRIBUTING.md): a toy planner, a toy crowd model and a toy metric, each
 # one file entered in one list (tests/extensions/list.cpp), linked into the CLI of the test build

@@ -1,6 +1,6 @@
 # What people look at: a trace drawn as SVG (porca render), the animated replay page (porca
 # replay) and the summary's charts (porca plot).
-add_library(porca_viz STATIC plot.cpp render.cpp replay.cpp)
+add_library(porca_viz STATIC plot.cpp render.cpp replay.cpp video.cpp)
 target_include_directories(porca_viz PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/porca> PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(porca_viz PUBLIC porca_sim PRIVATE porca_flags)
 

@@ -53,6 +53,38 @@ nlohmann::json encode_map(const nlohmann::json& trace, const sim::TraceReader& r
   return out;
 }
 
+std::string format_fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+/// A step's recorded vehicles, [id, x, y, heading, length, width] each, as integers (mm, mrad).
+nlohmann::json recorded_vehicles(const nlohmann::json& list, const sim::TraceReader& r, const std::string& where) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& v : r.array(list, where)) {
+    r.array(v, where + "[]", 6);
+    nlohmann::json row = {r.integer(v[0], where + "[].id")};
+    for (std::size_t i = 1; i < 6; ++i) row.push_back(sim::TraceReader::quantized(r.number(v[i], where + "[]"), 1000));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+/// The human driver's recorded drive, [t, x, y, heading] each, as integers (ms, mm, mrad).
+nlohmann::json human_drive(const nlohmann::json& track, const sim::TraceReader& r) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& v : r.array(track, "map.recorded_vehicle_track")) {
+    r.array(v, "map.recorded_vehicle_track[]", 4);
+    nlohmann::json row = nlohmann::json::array();
+    for (std::size_t i = 0; i < 4; ++i) {
+      row.push_back(sim::TraceReader::quantized(r.number(v[i], "map.recorded_vehicle_track[]"), 1000));
+    }
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 // Pedestrian rows become tracks: one per pedestrian and run of consecutive steps, positions as
 // cm deltas, velocities in cm/s, the hidden intention as a list of changes.
 struct TrackBuilder {
@@ -100,7 +132,8 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
                  heading = nlohmann::json::array(), speed = nlohmann::json::array(),
                  action = nlohmann::json::array(), clearance = nlohmann::json::array();
   nlohmann::json paths = nlohmann::json::array(), decisions = nlohmann::json::array(),
-                 events = nlohmann::json::array(), tracks = nlohmann::json::array();
+                 events = nlohmann::json::array(), tracks = nlohmann::json::array(),
+                 others = nlohmann::json::array();
   paths.push_back({0, r.points(r.field(trace, "path", "trace"), "path")});
   std::map<int, TrackBuilder> open;
   double previous_t = -1;
@@ -123,6 +156,7 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
       clearance.push_back(nullptr);
     }
     if (step.contains("path")) paths.push_back({k, r.points(step["path"], where + ".path")});
+    if (step.contains("vehicles")) others.push_back(recorded_vehicles(step["vehicles"], r, where + ".vehicles"));
 
     std::set<int> collided;
     for (const auto& id : r.array(r.field(step, "collisions", where), where + ".collisions")) {
@@ -206,11 +240,25 @@ nlohmann::json encode_run(const nlohmann::json& trace, const std::string& source
   run["decisions"] = decisions;
   run["events"] = events;
   run["tracks"] = tracks;
+  // Imported clips: the recorded vehicles at every step, and the human driver's drive.
+  if (!others.empty()) {
+    if (others.size() != steps.size()) r.fail("steps", "recorded vehicles in some steps but not all");
+    run["others"] = others;
+  }
+  const auto& map = r.field(trace, "map", "trace");
+  if (map.contains("recorded_vehicle_track")) run["human"] = human_drive(map["recorded_vehicle_track"], r);
   std::string outcome = "ended";
   if (trace.contains("result") && trace["result"].is_object()) {
     const auto& res = trace["result"];
     const bool reached = res.value("reached_goal", false), collided = res.value("collided", false);
     outcome = collided ? "collided" : reached ? "reached the goal" : "did not reach the goal";
+    if (res.contains("human_travel_time_s") && res["human_travel_time_s"].is_number()) {
+      const double human = res["human_travel_time_s"].get<double>();
+      outcome += "; the human driver took " + format_fixed(human, 2) + " s";
+      if (res.contains("time_vs_human") && res["time_vs_human"].is_number()) {
+        outcome += " (ours " + format_fixed(res["time_vs_human"].get<double>(), 2) + "x)";
+      }
+    }
   }
   run["outcome"] = outcome;
   return run;
