@@ -165,6 +165,7 @@ JsonValue JsonValue::at(const std::string& key) {
     // A key that is here but unknown, and a typo away from the missing one, is the likely cause.
     for (const auto& [k, v] : value_->items()) {
       if (read_.count(k) || nearest(k, {key}).empty()) continue;
+      read_.insert(k);  // reported here: finish() need not report it again
       throw InputError(file_ + ": " + path_ + "/" + escape_pointer(k) + ": unknown key '" + k + "', did you mean '" +
                        key + "'? (a required key)");
     }
