@@ -1,4 +1,5 @@
 // porca run (one trial), porca validate (scenario files), porca list (what there is).
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -78,20 +79,39 @@ void run_one(const RunOptions& o) {
   std::cout << result.to_json().dump() << "\n";
 }
 
-void validate(const std::vector<std::string>& files) {
-  int bad = 0;
-  for (const auto& f : files) {
-    try {
-      const auto s = sim::load_scenario(sim::resolve_scenario_path(f));
+/// One file's verdict: its pedestrians, goals and obstacles, or every error found in it (each
+/// field's own; what only follows from another's is not repeated, InputErrorCollector).
+std::vector<std::string> validate_one(const std::string& f, std::string& summary) {
+  InputErrorCollector errors;
+  std::vector<std::string> all;
+  try {
+    const auto s = sim::load_scenario(sim::resolve_scenario_path(f));
+    if (errors.errors().empty()) {
       // What a run would reject too: no path to the goal (a planned route), a crowd the
       // generators cannot place (seed 0's draw).
       const planners::ScenarioContext context(s);
       Rng rng(derive_seed(0, "crowd"));
       const auto crowd = sim::generate_crowd(*s, rng);
-      std::cout << "ok " << f << " (" << crowd.size() << " pedestrians, " << s->goals.size()
-                << " goals, " << s->obstacles.size() << " obstacles)\n";
-    } catch (const InputError& e) {
-      std::cerr << "porca: error: " << e.what() << "\n";
+      summary = "(" + std::to_string(crowd.size()) + " pedestrians, " + std::to_string(s->goals.size()) + " goals, " +
+                std::to_string(s->obstacles.size()) + " obstacles)";
+    }
+    all = errors.errors();
+  } catch (const InputError& e) {
+    all = errors.errors();
+    if (std::find(all.begin(), all.end(), std::string(e.what())) == all.end()) all.push_back(e.what());
+  }
+  return all;
+}
+
+void validate(const std::vector<std::string>& files) {
+  int bad = 0;
+  for (const auto& f : files) {
+    std::string summary;
+    const auto errors = validate_one(f, summary);
+    for (const auto& message : errors) std::cerr << "porca: error: " << message << "\n";
+    if (errors.empty()) {
+      std::cout << "ok " << f << " " << summary << "\n";
+    } else {
       ++bad;
     }
   }

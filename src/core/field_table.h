@@ -30,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_error.h"
 #include "core/json_reader.h"
 
 namespace porca::core {
@@ -109,6 +110,14 @@ struct Field {
   std::function<bool(const T&)> applies;
   /// A check of what was read so far, run right after this field (a rule between fields).
   std::function<void(JsonValue& object, const T&)> check;
+  /// Fields of the same table this one's reading depends on (InputErrorCollector: skipped when
+  /// one of them failed).
+  std::vector<std::string> needs;
+
+  Field needing(std::vector<std::string> fields) && {
+    needs = std::move(fields);
+    return std::move(*this);
+  }
 
   Field required() && {
     spec.required = true;
@@ -169,15 +178,44 @@ class FieldTable {
   /// `vehicle.max_speed`). The one reader of scenario parts and of `--param` values alike.
   void read(JsonValue& object, T& out, const Resolve& outer = {}) const {
     read_fields(object, out, outer);
+    if (InputErrorCollector* errors = InputErrorCollector::active()) {
+      try {
+        object.finish();
+      } catch (const InputError& e) {
+        errors->add(e.what());
+      }
+      return;
+    }
     object.finish();
   }
   /// The same without refusing the keys it does not know: for an object several tables share
   /// (crowd.params: each model reads its own keys; the caller finishes the object).
   void read_fields(JsonValue& object, T& out, const Resolve& outer = {}) const {
+    InputErrorCollector* errors = InputErrorCollector::active();
+    std::vector<std::string> failed;  // with a collector: fields that failed or were skipped
     for (const auto& f : fields_) {
       if (f.applies && !f.applies(out)) continue;
-      read_field(object, f, out, outer);
-      if (f.check) f.check(object, out);
+      if (!errors) {
+        read_field(object, f, out, outer);
+        if (f.check) f.check(object, out);
+        continue;
+      }
+      const bool blocked = std::any_of(f.needs.begin(), f.needs.end(), [&](const std::string& n) {
+        return std::find(failed.begin(), failed.end(), n) != failed.end();
+      });
+      const std::size_t before = errors->errors().size();
+      if (blocked) {
+        (void)object.find(f.spec.name);  // its key is not unknown, only not read
+      } else {
+        try {
+          read_field(object, f, out, outer);
+          if (f.check) f.check(object, out);
+        } catch (const InputError& e) {
+          errors->add(e.what());
+        }
+      }
+      // Failed here or inside (a nested table notes its own errors and returns).
+      if (blocked || errors->errors().size() > before) failed.push_back(f.spec.name);
     }
   }
 

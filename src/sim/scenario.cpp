@@ -178,6 +178,11 @@ Scenario parse_scenario(const nlohmann::json& json, const std::string& file,
   s.name = name;
   if (auto schema = root.find("$schema")) (void)schema->string();  // for editors; a string, else ignored
   scenario_fields().read(root, s);
+  // Collecting every bad field (porca validate): the checks across sections below would only
+  // repeat those errors on the defaults the failed fields kept.
+  if (const auto* errors = InputErrorCollector::active(); errors && !errors->errors().empty()) {
+    throw InputError(errors->errors().front());
+  }
 
   check_vehicle_start(s, file);
   check_trial_size(s, file);

@@ -471,24 +471,28 @@ const FieldTable<Scenario>& scenario_fields() {
                    s.goals.push_back(g);
                  }
                },
-               "m: the intentions' goal points, indexed from 0; inside the bounds, outside every obstacle"),
+               "m: the intentions' goal points, indexed from 0; inside the bounds, outside every obstacle")
+          .needing({"world"}),
       F::value("vehicle", "object (vehicle)", object_schema(vehicle_fields().specs()), "required",
                [](JsonValue& o, Scenario& s) {
                  JsonValue v = o.at("vehicle");
                  read_object(v, vehicle_fields(), s.vehicle);
                  check_inside_world(v.at("goal"), s, s.vehicle.goal);
                },
-               "our vehicle"),
+               "our vehicle")
+          .needing({"world"}),
       F::value("path", "\"plan\" or {\"waypoints\": [[x, y], ...]}",
                {{"oneOf", {{{"const", "plan"}},
                            {{"type", "object"}, {"additionalProperties", false}, {"required", {"waypoints"}},
                             {"properties", {{"waypoints", points_schema(2)}}}}}}},
                "required", [](JsonValue& o, Scenario& s) { s.path = read_path(o.at("path")); },
                "the vehicle's path: a polyline (>= 2 points) or hybrid A* from start to goal, re-planned every "
-               "planner period"),
+               "planner period")
+          .needing({"world", "vehicle"}),
       F::value("crowd", "object (crowd)", object_schema(crowd_fields(Scenario{}).specs()), "required",
                [](JsonValue& o, Scenario& s) { read_object(o.at("crowd"), crowd_fields(s), s.crowd); },
-               "the pedestrians and their model"),
+               "the pedestrians and their model")
+          .needing({"world", "goals"}),
       F::value("simulation", "object (simulation)", object_schema(simulation_fields().specs()), "defaults",
                [](JsonValue& o, Scenario& s) {
                  if (auto sim = o.find("simulation")) read_object(*sim, simulation_fields(), s.simulation);
@@ -501,7 +505,8 @@ const FieldTable<Scenario>& scenario_fields() {
                    read_object(*rec, recording_fields(), *s.recording);
                  }
                },
-               "marks an imported scenario (docs/IMPORT.md)"),
+               "marks an imported scenario (docs/IMPORT.md)")
+          .needing({"world"}),
   });
   return table;
 }

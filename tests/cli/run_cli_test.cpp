@@ -1,4 +1,5 @@
 // porca run / validate / list / render through the command line.
+#include <algorithm>
 #include <set>
 #include <sstream>
 #include <string>
@@ -63,6 +64,35 @@ TEST(RunCli, ValidateAcceptsTheShippedScenarios) {
   EXPECT_EQ(r.out, "ok " + kScenarios + "stationary_crowd.json (20 pedestrians, 4 goals, 0 obstacles)\n" +
                        "ok " + kScenarios + "oncoming_crowd.json (30 pedestrians, 3 goals, 0 obstacles)\n" +
                        "ok " + kScenarios + "plaza_150.json (150 pedestrians, 7 goals, 4 obstacles)\n");
+}
+
+TEST(RunCli, ValidateShowsEveryBadFieldOfAFileAndRunTheFirst) {
+  auto scenario = nlohmann::json::parse(read_text(kScenarios + "oncoming_crowd.json"));
+  scenario["vehicle"]["max_speed"] = -1;
+  scenario["simulation"]["substeps"] = 0;
+  auto& g = scenario["crowd"]["generators"][0];
+  g["cout"] = g["count"];
+  g.erase("count");
+  scenario["crowd"]["params"] = {{"time_horizon", -3}};
+  TempDir dir;
+  const std::string file = dir.write("bad.json", scenario.dump());
+  const auto r = run_porca("validate " + file + " " + kScenarios + "plaza_150.json");
+  EXPECT_EQ(r.status, 2);
+  for (const char* field : {"/vehicle/max_speed", "/simulation/substeps", "/crowd/generators/0/cout", "/crowd/params/time_horizon"}) {
+    EXPECT_NE(r.err.find(field), std::string::npos) << field << "\n" << r.err;
+  }
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 4) << r.err;  // each once
+  EXPECT_NE(r.out.find("ok " + kScenarios + "plaza_150.json"), std::string::npos);  // the next file still read
+  // What only follows from another error is not repeated: bad bounds, and goals "outside" them.
+  auto world = nlohmann::json::parse(read_text(kScenarios + "oncoming_crowd.json"));
+  world["world"]["bounds"] = nlohmann::json::parse("[[5, 5], [0, 0]]");
+  const auto w = run_porca("validate " + dir.write("world.json", world.dump()));
+  EXPECT_EQ(w.status, 2);
+  EXPECT_EQ(std::count(w.err.begin(), w.err.end(), '\n'), 1) << w.err;
+  // A run still stops at the first, on one line.
+  const auto run = run_porca("run --scenario " + file + " --planner const-speed --seed 1");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
 }
 
 TEST(RunCli, ListNamesScenariosPlannersAndModels) {
