@@ -21,4 +21,12 @@ expected=$("$build/apps/porca" run --scenario "$src/scenarios/oncoming_crowd.jso
   python3 -c 'import json,sys; j=json.load(sys.stdin); print(j["travel_time_s"], j["collisions"])')
 got=$(echo "$line" | python3 -c 'import json,sys; j=json.load(sys.stdin); print(j["travel_time_s"], j["collisions"])')
 [ "$expected" = "$got" ] || { echo "install_test: consumer $got, porca $expected"; exit 1; }
+# The Python package, where it was built: importable from the prefix alone, the same trial.
+if [ -d "$work/prefix/lib/python3/dist-packages/porca" ]; then
+  py=$(PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import porca, sys
+r = porca.run_trial(sys.argv[1], 'reactive', 7).result()
+print(r['travel_time_s'], r['collisions'])" "$src/scenarios/oncoming_crowd.json")
+  [ "$expected" = "$py" ] || { echo "install_test: installed Python module $py, porca $expected"; exit 1; }
+fi
 echo "install_test: ok"
