@@ -90,13 +90,10 @@ class CrowdDrivingEnv(_Base):
         self.planner_name = planner_name
         self.trace = trace
         n = 8 + 6 * max_pedestrians
-        bounds = scenario.bounds
-        span = max(bounds[2] - bounds[0], bounds[3] - bounds[1], 1.0)
         high = np.full(n, np.finfo(np.float64).max)
         self.observation_space = (_spaces.Box(-high, high, dtype=np.float64) if _spaces
                                   else Box(-high, high))
         self.action_space = _spaces.Discrete(3) if _spaces else Discrete(3)
-        self._span = span
         self._world: World | None = None
         self._seeds: Rng | None = None
         self._collisions = 0
@@ -129,7 +126,6 @@ class CrowdDrivingEnv(_Base):
         a = int(action)
         self._world.step(Command(_ACTIONS[a]))
         obs = self._world.observe()
-        record = None
         collisions = self._world.collisions
         new_collisions = collisions - self._collisions
         self._collisions = collisions
@@ -142,8 +138,7 @@ class CrowdDrivingEnv(_Base):
             reward += (v - vmax) / vmax + (ACTION_PENALTY if a != 1 else 0.0)
         info = {"time": obs.time, "collisions": collisions}
         if self._world.done:
-            record = self._world.result()
-            info["record"] = record
+            info["record"] = self._world.result()
         return self._vector(obs), float(reward), bool(terminated), bool(truncated), info
 
     def render(self):

@@ -8,15 +8,6 @@
 
 namespace porca::python {
 
-namespace {
-
-py::object to_python(const nlohmann::json& j) {
-  if (j.is_null()) return py::none();
-  return py::module_::import("json").attr("loads")(j.dump());
-}
-
-}  // namespace
-
 void bind_bench(py::module_& m) {
   m.def("_run_bench", [](const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
                          long long trials, int threads, std::uint64_t seed, const std::string& out, bool resume,

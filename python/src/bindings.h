@@ -101,6 +101,13 @@ class BuiltinPlanner {
   std::unique_ptr<sim::Planner> planner_;
 };
 
+/// JSON between the two languages (through Python's json module: exact for numbers, strings,
+/// lists and dicts, the only values records, statistics and decision infos hold).
+py::object to_python(const nlohmann::json& j);
+nlohmann::json to_json(const py::handle& value);
+/// The name of `value`'s type, for messages.
+std::string type_name(const py::handle& value);
+
 /// Checks a command from Python (finite steering and target speed, a known action); throws
 /// InputError naming `who`.
 void check_command(const sim::Command& command, const std::string& who);

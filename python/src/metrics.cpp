@@ -44,15 +44,15 @@ std::optional<double> call_metric(const py::object& of, const std::string& name,
   py::gil_scoped_acquire gil;
   py::object value;
   try {
-    value = of(py::module_::import("json").attr("loads")(r.to_json().dump()));
+    value = of(to_python(r.to_json()));
   } catch (py::error_already_set& e) {
     throw std::runtime_error("metric '" + name + "': its function raised " + e.what());
   }
   if (value.is_none()) return std::nullopt;
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? 1.0 : 0.0;
   if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value)) {
-    throw InputError("metric '" + name + "': its function returned " +
-                     py::str(py::type::of(value).attr("__name__")).cast<std::string>() + ", expected a number or None");
+    throw InputError("metric '" + name + "': its function returned " + type_name(value) +
+                     ", expected a number or None");
   }
   const double x = value.cast<double>();
   if (!std::isfinite(x)) throw InputError("metric '" + name + "': its function returned " + format_double(x));

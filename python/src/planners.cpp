@@ -14,12 +14,6 @@ namespace porca::python {
 
 namespace {
 
-std::string type_name(const py::handle& h) { return py::str(py::type::of(h).attr("__name__")).cast<std::string>(); }
-
-nlohmann::json json_of(const py::handle& value) {
-  return nlohmann::json::parse(py::module_::import("json").attr("dumps")(value).cast<std::string>());
-}
-
 /// A Python object with decide(obs, rng) -> porca.Command, as the trial loop sees it. The GIL is
 /// taken for the decision only, so C++ planners in other threads run on.
 class PythonPlanner final : public sim::Planner {
@@ -55,7 +49,7 @@ class PythonPlanner final : public sim::Planner {
     try {
       stats_ = stats_from_python(py::getattr(instance_, "last_stats", py::none()), "planner '" + name_ + "'");
       const py::object info = py::getattr(instance_, "decision_info", py::none());
-      info_ = info.is_none() ? nlohmann::json(nullptr) : json_of(info);
+      info_ = info.is_none() ? nlohmann::json(nullptr) : to_json(info);
     } catch (py::error_already_set& e) {
       throw std::runtime_error("planner '" + name_ + "': " + e.what());
     }
@@ -216,11 +210,7 @@ void bind_planners(py::module_& m) {
         for (const auto& v : p.stats().values) d[py::str(v.name)] = v.value;
         return d;
       }, "The last decision's statistics (name -> value).")
-      .def_property_readonly("decision_info", [](const BuiltinPlanner& p) -> py::object {
-        const auto info = p.decision_info();
-        if (info.is_null()) return py::none();
-        return py::module_::import("json").attr("loads")(info.dump());
-      });
+      .def_property_readonly("decision_info", [](const BuiltinPlanner& p) { return to_python(p.decision_info()); });
 
   m.def("make_planner", [](const std::string& name, const py::object& params, const py::object& scenario) {
     return BuiltinPlanner(name, params_arg(name, params), scenario.is_none() ? nullptr : scenario_arg(scenario));

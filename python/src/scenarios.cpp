@@ -31,8 +31,7 @@ ScenarioRef scenario_arg(const py::handle& arg) {
   if (py::isinstance<py::str>(arg)) return load_scenario(arg.cast<std::string>(), {});
   // os.PathLike
   if (py::hasattr(arg, "__fspath__")) return load_scenario(py::str(arg.attr("__fspath__")()).cast<std::string>(), {});
-  throw InputError("scenario: expected a porca.Scenario, a scenario name or a path, got " +
-                   py::str(py::type::of(arg).attr("__name__")).cast<std::string>());
+  throw InputError("scenario: expected a porca.Scenario, a scenario name or a path, got " + type_name(arg));
 }
 
 namespace {

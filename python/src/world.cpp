@@ -17,6 +17,19 @@
 
 namespace porca::python {
 
+py::object to_python(const nlohmann::json& j) {
+  if (j.is_null()) return py::none();
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+nlohmann::json to_json(const py::handle& value) {
+  return nlohmann::json::parse(py::module_::import("json").attr("dumps")(value).cast<std::string>());
+}
+
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::of(value).attr("__name__")).cast<std::string>();
+}
+
 Rng& PyRng::get() const {
   if (!rng_) throw std::runtime_error("porca.Rng: this was the planner stream of a decision that is over");
   return *rng_;
@@ -114,7 +127,7 @@ std::string planner_name_of(const py::handle& planner) {
   if (planner.is_none()) return "python";
   if (py::isinstance<py::str>(planner)) return planner.cast<std::string>();
   if (py::hasattr(planner, "name")) return py::str(planner.attr("name")).cast<std::string>();
-  return py::str(py::type::of(planner).attr("__name__")).cast<std::string>();
+  return type_name(planner);
 }
 
 /// A trial stepped from Python.
@@ -156,7 +169,7 @@ class PyWorld {
         if (py::hasattr(planner, "last_stats")) stats = stats_from_python(planner.attr("last_stats"), who);
         if (trace_ && py::hasattr(planner, "decision_info")) {
           const py::object i = planner.attr("decision_info");
-          if (!i.is_none()) info = nlohmann::json::parse(py::module_::import("json").attr("dumps")(i).cast<std::string>());
+          if (!i.is_none()) info = to_json(i);
         }
       }
     }
@@ -169,10 +182,7 @@ class PyWorld {
   int collisions() const { return run_->so_far().collisions; }
   double time() const { return run_->world().time(); }
 
-  py::dict result(bool timing) {
-    const sim::TrialResult r = run_->result();
-    return py::module_::import("json").attr("loads")(r.to_json(timing).dump());
-  }
+  py::object result(bool timing) { return to_python(run_->result().to_json(timing)); }
 
   std::string trace() {
     if (!trace_) throw std::runtime_error("World.trace: the world was made without trace=True");

@@ -33,16 +33,17 @@ std::deque<planners::PlannerSpec>& stand_ins() {
 
 void enter_absent_planners(const std::vector<std::string>& names, const std::vector<std::string>& params) {
   const auto known = planners::planner_names();
+  planners::PlannerParams given;  // the shards' --param items, parsed as a run parses them
+  for (const auto& item : params) given.add(item);
   for (const auto& name : names) {
     if (name == "all" || std::find(known.begin(), known.end(), name) != known.end()) continue;
     planners::PlannerSpec& spec = stand_ins().emplace_back();
     spec.name = name;
     spec.summary = "a planner of the program that ran these shards (not known here)";
-    for (const auto& item : params) {
-      const auto dot = item.find('.'), eq = item.find('=');
-      if (dot == std::string::npos || eq == std::string::npos || eq < dot || item.substr(0, dot) != name) continue;
+    for (const auto& [key, value] : given.values()) {
+      if (key.substr(0, key.find('.')) != name) continue;
       core::FieldSpec f;
-      f.name = item.substr(dot + 1, eq - dot - 1);
+      f.name = key.substr(key.find('.') + 1);
       f.kind = core::FieldKind::kText;
       spec.params.push_back(std::move(f));
     }

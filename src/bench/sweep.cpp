@@ -183,9 +183,11 @@ nlohmann::json run_sweep(const SweepConfig& c) {
   // Each planner's rows by its key (planner_key): a planner no swept value touches runs once.
   std::map<std::pair<std::string, std::string>, std::pair<nlohmann::json, std::size_t>> done;
   for (std::size_t k = 0; k < combos.size(); ++k) {
+    std::map<std::string, std::string> key;  // planner -> what its trials here depend on
     std::vector<std::string> to_run;
     for (const auto& p : c.planners) {
-      if (!done.count({p, planner_key(p, combos[k], axes, c)})) to_run.push_back(p);
+      key[p] = planner_key(p, combos[k], axes, c);
+      if (!done.count({p, key[p]})) to_run.push_back(p);
     }
     if (c.progress) {
       std::cerr << "porca sweep: combination " << k + 1 << "/" << combos.size() << " " << combos[k].axes.dump()
@@ -209,11 +211,11 @@ nlohmann::json run_sweep(const SweepConfig& c) {
       const auto summary = run_bench(b);
       for (const auto& row : summary["rows"]) {
         const std::string p = row.at("planner").get<std::string>();
-        done[{p, planner_key(p, combos[k], axes, c)}] = {row, k};
+        done[{p, key.at(p)}] = {row, k};
       }
     }
     for (const auto& p : c.planners) {
-      const auto& [summary_row, ran_in] = done.at({p, planner_key(p, combos[k], axes, c)});
+      const auto& [summary_row, ran_in] = done.at({p, key.at(p)});
       nlohmann::json row = summary_row;
       row["axes"] = combos[k].axes;
       nlohmann::json params = nlohmann::json::object(), set = nlohmann::json::object();

@@ -156,6 +156,23 @@ struct Canvas {
   }
 };
 
+/// Before any SVG is written: without `force`, none of those `rows` would make may exist yet;
+/// then the directory.
+void prepare_plot_dir(const nlohmann::json& rows, const std::string& out_dir, bool force) {
+  if (!force) {
+    for (const auto& [key, title] : plotted(rows)) {
+      std::error_code exists;
+      const fs::path file = fs::path(out_dir) / (key + ".svg");
+      if (fs::exists(fs::symlink_status(file, exists))) {
+        throw InputError(file.string() + ": exists (use --force to overwrite the plots)");
+      }
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir + ": cannot create the directory (" + ec.message() + ")");
+}
+
 void add_unique(std::vector<std::string>& v, const std::string& x) {
   if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
 }
@@ -176,18 +193,7 @@ void plot_summary(const nlohmann::json& summary, const std::string& out_dir, con
     add_unique(scen, text_of(rows[i], "scenario", where));
     for (const auto& [key, title] : plotted(rows)) (void)metric(rows[i], key, where);
   }
-  if (!force) {
-    for (const auto& [key, title] : plotted(rows)) {
-      std::error_code exists;
-      const fs::path file = fs::path(out_dir) / (key + ".svg");
-      if (fs::exists(fs::symlink_status(file, exists))) {
-        throw InputError(file.string() + ": exists (use --force to overwrite the plots)");
-      }
-    }
-  }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw InputError(out_dir + ": cannot create the directory (" + ec.message() + ")");
+  prepare_plot_dir(rows, out_dir, force);
   for (const auto& [key, title] : plotted(rows)) {
     Canvas c;
     double data_max = 0.0;
@@ -256,18 +262,7 @@ void plot_sweep(const nlohmann::json& sweep, const std::string& out_dir, bool fo
   };
   std::vector<std::string> series;
   for (const auto& r : sweep.at("rows")) add_unique(series, series_of(r));
-  if (!force) {
-    for (const auto& [key, title] : plotted(sweep["rows"])) {
-      std::error_code exists;
-      const fs::path file = fs::path(out_dir) / (key + ".svg");
-      if (fs::exists(fs::symlink_status(file, exists))) {
-        throw InputError(file.string() + ": exists (use --force to overwrite the plots)");
-      }
-    }
-  }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw InputError(out_dir + ": cannot create the directory (" + ec.message() + ")");
+  prepare_plot_dir(sweep["rows"], out_dir, force);
   for (const auto& [key, title] : plotted(sweep["rows"])) {
     Canvas c;
     c.make_room_for(series.size(), sweep["axes"].size() > 1 ? 230.0 : 130.0);
