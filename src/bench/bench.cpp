@@ -127,6 +127,7 @@ nlohmann::json base_manifest(const BenchPlan& plan, const nlohmann::json& config
   m["request_hash"] = plan.request_hash();
   m["version"] = core::build_version();  // the binary's code
   m["source_version"] = source_version();  // the tree it ran from, now
+  m["protocol"] = {{"file", "docs/PROTOCOL.md"}, {"commit", core::protocol_version()}};
   m["compiler"] = std::string("g++ ") + __VERSION__;
   m["threads"] = threads;
   if (ranks > 0) m["mpi_ranks"] = ranks;

@@ -7,5 +7,8 @@
 namespace porca::core {
 
 const char* build_version();
+/// The commit that last changed docs/PROTOCOL.md when this binary was built ("-dirty" when the
+/// file had uncommitted changes, "none" without it): the protocol a result made by it follows.
+const char* protocol_version();
 
 }  // namespace porca::core

@@ -54,6 +54,13 @@ struct VehicleSpec {
   double acceleration = 1.0;
   /// m/s: standard deviation of the Gaussian error on each speed change.
   double control_noise = 0.02;
+  /// Where that error applies (docs/SCENARIOS.md):
+  ///  - kWhenMoving (the default): to a commanded speed above zero only. A vehicle told to stand
+  ///    (MAINTAIN at rest, or braking to a stop) stands: its brake holds, as a real one does.
+  ///  - kAdditive: to every command. Half the time a vehicle at rest under MAINTAIN creeps off at
+  ///    a few hundredths of a m/s, which is enough to touch a person standing beside it.
+  enum class ControlNoise { kWhenMoving, kAdditive };
+  ControlNoise control_noise_model = ControlNoise::kWhenMoving;
   /// m: pure-pursuit look-ahead at speed 0; grows by lookahead_gain * speed.
   double lookahead = 1.5;
   double lookahead_gain = 1.0;  ///< s.

@@ -153,6 +153,17 @@ const FieldTable<VehicleSpec>& vehicle_fields() {
       F::number("control_noise", "m/s", in(0.0, 1.0), &VehicleSpec::control_noise,
                 "std. dev. of the Gaussian error on the speed reached after every action (MAINTAIN and "
                 "Const-Speed's target too), the same in the world and inside the POMDP"),
+      F::choice("control_noise_model", {"when-moving", "additive"},
+                [](const VehicleSpec& v) {
+                  return std::string(v.control_noise_model == VehicleSpec::ControlNoise::kAdditive ? "additive"
+                                                                                                 : "when-moving");
+                },
+                [](VehicleSpec& v, const std::string& w) {
+                  v.control_noise_model = w == "additive" ? VehicleSpec::ControlNoise::kAdditive
+                                                          : VehicleSpec::ControlNoise::kWhenMoving;
+                },
+                "where control_noise applies: when-moving to a commanded speed above zero only (a vehicle told "
+                "to stand stands), additive to every command (a vehicle at rest under MAINTAIN creeps)"),
       F::number("lookahead", "m", above(0.0, 20.0), &VehicleSpec::lookahead,
                 "pure pursuit's look-ahead at speed 0"),
       F::number("lookahead_gain", "s", in(0.0, 10.0), &VehicleSpec::lookahead_gain,

@@ -28,11 +28,14 @@ inline double commanded_speed(const VehicleSpec& spec, double period, double spe
 
 /// Imperfect speed control (paper §V-B4, "a small Gaussian noise to the transition"): whatever
 /// the action, MAINTAIN included, the speed reached is the commanded one plus N(0, control_noise),
-/// clamped to [0, max_speed]. The world and the POMDP both call this, with their own streams.
-/// `unit_normal`: the stream's rng.normal(), drawn by the caller (unused without control noise),
-/// so that the POMDP can draw a step's normals once for all the states that share its stream.
+/// clamped to [0, max_speed]; with control_noise_model kWhenMoving, a command to stand (a commanded
+/// speed at or below zero) is kept exactly. The world and the POMDP both call this, with their own
+/// streams. `unit_normal`: the stream's rng.normal(), drawn by the caller whatever the command
+/// (unused without control noise), so that the POMDP can draw a step's normals once for all the
+/// states that share its stream, and the stream does not depend on the noise model.
 inline double noisy_speed(const VehicleSpec& spec, double commanded, double unit_normal) {
-  const double noise = spec.control_noise > 0 ? 0.0 + spec.control_noise * unit_normal : 0.0;
+  const bool holds = spec.control_noise_model == VehicleSpec::ControlNoise::kWhenMoving && commanded <= 0.0;
+  const double noise = spec.control_noise > 0 && !holds ? 0.0 + spec.control_noise * unit_normal : 0.0;
   return std::clamp(commanded + noise, 0.0, spec.max_speed);
 }
 /// The same, drawing the normal from `rng` (only when there is control noise).

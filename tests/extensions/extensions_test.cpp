@@ -45,7 +45,12 @@ TEST(Extensions, BenchRunsTheToyPlannerInTheToyCrowdAndSummarisesTheToyMetric) {
   ASSERT_EQ(trials.size(), 6u);
   for (const auto& t : trials) {
     ASSERT_TRUE(t.contains("toy_top_speed")) << t.dump();
-    EXPECT_GT(t["toy_top_speed"].get<double>(), 0.0);
+    // Reactive waits for the people standing in its way (the paper's 0 success), and a vehicle
+    // told to stand stands (vehicle.control_noise_model): its top speed may be 0.
+    if (t["planner"] == "toy-stop-and-go") {
+      EXPECT_GT(t["toy_top_speed"].get<double>(), 0.0);
+    }
+    EXPECT_GE(t["toy_top_speed"].get<double>(), 0.0);
     EXPECT_LE(t["toy_top_speed"].get<double>(), 1.0 + 1e-9);  // the scooter's max speed
     if (t["planner"] == "toy-stop-and-go") {
       ASSERT_TRUE(t.contains("planner_stats")) << t.dump();

@@ -280,6 +280,66 @@ TEST(DrivingPomdp, PedestrianNoiseIsTheStreamsNormalsYThenX) {
   }
 }
 
+TEST(DrivingPomdp, AVehicleToldToStandStandsUnlessTheNoiseIsAdditive) {
+  json j = corridor_json(json::parse(R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})"));
+  j["vehicle"]["control_noise"] = 0.05;
+  for (const std::string noise : {"when-moving", "additive"}) {
+    j["vehicle"]["control_noise_model"] = noise;
+    const auto s = scenario_from(j);
+    const auto model = sim::make_model("porca", s.crowd.params);
+    const sim::Path path({{0, 0}, {16, 0}});
+    const planners::DrivingPomdp pomdp(s, *model, path, {});
+    planners::DrivingPomdp::Scratch scratch;
+    int moved = 0, moved_accelerating = 0;
+    for (int k = 0; k < 200; ++k) {
+      for (const int action : {1, 2}) {  // MAINTAIN and DECELERATE at rest
+        planners::DrivingPomdp::State st;
+        pomdp.step(st, static_cast<std::uint64_t>(k), action, scratch);
+        moved += st.speed > 0.0;
+      }
+      planners::DrivingPomdp::State st;
+      pomdp.step(st, static_cast<std::uint64_t>(k), 0, scratch);
+      moved_accelerating += st.speed != s.vehicle.acceleration * s.simulation.planner_period;
+    }
+    // Additive noise lifts a vehicle at rest half the time under MAINTAIN, never under the
+    // clamp of DECELERATE's -0.33 m/s; ACCELERATE is noisy under both.
+    if (noise == "additive") {
+      EXPECT_GT(moved, 60) << noise;
+    } else {
+      EXPECT_EQ(moved, 0) << noise;
+    }
+    EXPECT_EQ(moved_accelerating, 200) << noise;
+  }
+}
+
+TEST(DrivingPomdp, AContactAtAnySpeedIsACollisionUnlessGated) {
+  // A pedestrian overlapping the front of a vehicle that creeps at 0.03 m/s: the paper's R_col
+  // applies at any speed; a 0.05 m/s gate (the world metric's) makes the nudge free.
+  json j = corridor_json(json::parse(R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})"));
+  j["vehicle"]["control_noise"] = 0.0;
+  const auto s = scenario_from(j);
+  const auto model = sim::make_model("const-vel", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  for (const double gate : {0.0, 0.05}) {
+    planners::DrivingPomdpParams params;
+    params.pedestrian_noise = 0.0;
+    params.collision_gate = gate;
+    const planners::DrivingPomdp pomdp(s, *model, path, params);
+    planners::DrivingPomdp::Scratch scratch;
+    for (const double speed : {0.0, 0.03}) {
+      planners::DrivingPomdp::State st;
+      st.arc = 5.0;
+      st.speed = speed;
+      st.pedestrians = {{sim::Vec2(5.0 + 0.77 + 0.2, 0.0), sim::Vec2::Zero(), 1.0, 0.3, 0}};
+      const auto out = pomdp.step(st, 1, 1, scratch);  // MAINTAIN
+      EXPECT_EQ(out.terminal, gate == 0.0) << "gate " << gate << " speed " << speed;
+      if (gate == 0.0) {
+        EXPECT_DOUBLE_EQ(out.reward, -1000.0 * (speed * speed + 0.5));
+      }
+    }
+  }
+}
+
 TEST(DrivingPomdp, ACrossingBetweenStepEndsIsACollision) {
   // Relative to the vehicle (1 m/s), a pedestrian crosses its front-left corner at 2 m/s, 0.28 m
   // from it: clear of the footprint at both ends of the step, 2 cm inside it half-way.

@@ -111,7 +111,7 @@ TEST(PlannerFields, InfinityIsAllowedWhereTheTableSaysSo) {
   p.add("pomdp-porca.rollout_model_range=inf");
   const auto c = planners::read_planner_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", p, {});
   EXPECT_TRUE(std::isinf(c.pomdp.rollout_model_range));
-  EXPECT_EQ(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range, 0.0);
+  EXPECT_TRUE(std::isinf(planners::pomdp_fields("pomdp-porca").defaults().pomdp.rollout_model_range));
   planners::PlannerParams zero, negative;
   zero.add("pomdp-porca.rollout_model_range=0");
   EXPECT_EQ(planners::read_planner_params(planners::pomdp_fields("pomdp-porca"), "pomdp-porca", zero, {}).pomdp.rollout_model_range,

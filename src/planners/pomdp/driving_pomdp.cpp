@@ -181,8 +181,9 @@ StepOutcome DrivingPomdp::move_vehicle(State& s, double vehicle_normal, int acti
   ++s.step;
 
   StepOutcome out;
-  bool hit = speed > scenario_.simulation.collision_speed && hits_other_vehicle(end, s.step);
-  if (speed > scenario_.simulation.collision_speed) {
+  const bool counted = params_.collision_gate <= 0.0 || speed > params_.collision_gate;
+  bool hit = counted && hits_other_vehicle(end, s.step);
+  if (counted) {
     for (std::size_t i = 0; i < s.pedestrians.size() && !hit; ++i) {
       const Pedestrian& p = s.pedestrians[i];
       hit = motion.overlaps(starts[i], p.position, p.radius + params_.collision_margin);

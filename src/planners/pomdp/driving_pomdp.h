@@ -10,7 +10,7 @@
 // vehicle as a non-reactive agent at its current speed v_t (the paper's eq. 10); then the
 // vehicle moves at v_{t+1} and the pedestrians at their new velocities, plus Gaussian position
 // noise. A collision is the world's test, models::swept_contact: an overlap at any moment of the
-// step while the vehicle moves faster than simulation.collision_speed.
+// step, at any speed (the paper's; `collision_gate` can exempt slow contacts as the metric does).
 // Reward (the paper's): collision -1000 (v^2 + 0.5) (terminal); goal 0 (terminal); otherwise
 // (v - v_max)/v_max per step and -0.1 for ACCELERATE or DECELERATE. Discount 0.95.
 // Observation: the vehicle's arc (0.5 m cells) and speed step, and each pedestrian's position in
@@ -46,6 +46,12 @@ struct DrivingPomdpParams {
   double pedestrian_noise = 0.1;
   double observation_cell = 1.0;  ///< m, > 0: cells of the observation hash.
   double collision_reward = -1000.0;  ///< x (v^2 + 0.5).
+  /// m/s, [0, 1]: inside the POMDP a contact is a collision (R_col, terminal) only while the
+  /// vehicle moves faster than this. 0 (the default): at any speed, standing included, the
+  /// paper's R_col. The world's metric keeps its own gate (simulation.collision_speed, 0.05 m/s),
+  /// and a planner gated like the metric (0.05) learns that nudging people at 0.05 m/s is free:
+  /// in the standing crowd it drives through by touching them (docs/PLANNERS.md).
+  double collision_gate = 0.0;
   /// m, [0, 1]: a pedestrian closer than this to the footprint counts as hit. The world counts a
   /// contact within Box2D's skin (about 0.01 m) at any moment of a step, the POMDP only at the
   /// step's end, so a margin should stop it planning to brush past people; but a vehicle with a
@@ -82,9 +88,8 @@ struct DrivingPomdpParams {
   /// m, [0, 1000] or infinity: in rollouts (the lower bound only; the tree always uses the full
   /// model), pedestrians farther than this from the footprint walk straight to their intention
   /// (Pref-Vel) instead of by the motion model; they still count as the near ones' neighbours.
-  /// Infinity (this struct's default): rollouts use the full model, the exact DESPOT lower bound.
-  /// 0 (the POMDP planners' default, pomdp_planner.cpp): only people touching the footprint run
-  /// the model. Trade-off: the smaller, the cheaper the rollouts and the more pessimistic they
+  /// Infinity (the default): rollouts use the full model, the exact DESPOT lower bound, the
+  /// paper's planner. 0: only people touching the footprint run the model. Trade-off: the smaller, the cheaper the rollouts and the more pessimistic they
   /// are near people: walkers walk into the vehicle, and people standing who began to step aside
   /// in the tree stop where they are (docs/performance-history.md has the measurements).
   double rollout_model_range = std::numeric_limits<double>::infinity();

@@ -12,12 +12,12 @@ namespace {
 using core::above;
 using core::in;
 
-/// The driving planners' search at the paper's K = 100 scenarios, with a fixed 100 trials per
-/// decision (not the paper's 0.3 s of wall clock) so that results are bit-identical per seed at
-/// any thread count; `trials=0` searches for time_per_move instead. Rollouts keep their 6 steps;
-/// in them (the lower bound only: the tree keeps the full model) pedestrians walk by Pref-Vel
-/// unless they touch the footprint (rollout_model_range 0). Why these values, and what was tried
-/// and withdrawn: docs/PLANNERS.md and docs/performance-history.md.
+/// The paper's planner (docs/PROTOCOL.md): K = 100 scenarios, the motion model for every
+/// pedestrian in the tree and in the rollouts, the collision penalty at any speed. Its budget is
+/// a fixed 100 trials per decision (not the paper's 0.3 s of wall clock) so that results are
+/// bit-identical per seed at any thread count; `trials=0` searches for time_per_move instead.
+/// Rollouts keep their 6 steps. The approximations measured against it (rollout_model_range,
+/// collision_gate, leaf_value): docs/SENSITIVITY.md.
 PomdpConfig pomdp_defaults(std::string motion_model) {
   PomdpConfig c;
   c.despot.scenarios = 100;
@@ -29,7 +29,6 @@ PomdpConfig pomdp_defaults(std::string motion_model) {
   // With threads > 1: a rollout costs tens of microseconds, a fork a few, so even the three
   // rollouts of a one-particle node's expansion (most nodes below the root) are shared.
   c.despot.parallel_min_particles = 2;
-  c.pomdp.rollout_model_range = 0.0;
   c.motion_model = std::move(motion_model);
   return c;
 }
@@ -65,6 +64,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                 "std. dev. of a pedestrian's position noise per step at walking speed"),
       F::number("observation_cell", "m", above(0.0, 10.0), [](auto& c) -> auto& { return c.pomdp.observation_cell; },
                 "cell of the observation hash: positions in one cell are one observation"),
+      F::number("collision_gate", "m/s", in(0.0, 1.0), [](auto& c) -> auto& { return c.pomdp.collision_gate; },
+                "inside the POMDP a contact is a collision only while the vehicle moves faster than this; 0: at any "
+                "speed (the paper's R_col); 0.05: the world's metric gate, which makes slow nudges free"),
       F::number("collision_margin", "m", in(0.0, 1.0), [](auto& c) -> auto& { return c.pomdp.collision_margin; },
                 "closer to the footprint than this counts as a collision inside the POMDP"),
       F::choice("rollout_policy", {"brake-near", "stop-short"},
@@ -93,7 +95,7 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
       F::number("rollout_model_range", "m", in(0.0, 1000.0),
                 [](auto& c) -> auto& { return c.pomdp.rollout_model_range; },
                 "in rollouts, pedestrians farther from the footprint walk by Pref-Vel (an approximation; 0: all but "
-                "those touching it; inf: exact)")
+                "those touching it; inf: exact, the paper's)")
           .infinity_allowed(),
       F::number("belief_sigma", "m/s", above(0.0, 10.0), [](auto& c) -> auto& { return c.belief.sigma; },
                 "spread of observed velocities around an intention's prediction"),
