@@ -90,12 +90,21 @@ def clip_rows(path, dataset, world):
 def main():
     runs, out = sys.argv[1], sys.argv[2]
     rows = []
-    for world in ["porca", "orca", "social-force"]:
-        d = os.path.join(runs, world)
+    for world in WORLDS:
+        d = os.path.join(runs, RUN_OF.get(world, world))
+        if not os.path.exists(os.path.join(d, "summary.json")):
+            continue  # e.g. a run made before the protocol added this world
         s = json.load(open(os.path.join(d, "summary.json")))
         version = json.load(open(os.path.join(d, "manifest.json")))["version"]
         for r in s["rows"]:
             rows.append(dict(r, world_model=world, version=version))
+    # The matched-model control: POMDP-PORCA planning with the world's own model (an oracle).
+    for world in ["orca", "social-force"]:
+        d = os.path.join(runs, f"matched_{world}")
+        if os.path.exists(os.path.join(d, "summary.json")):
+            version = json.load(open(os.path.join(d, "manifest.json")))["version"]
+            for r in json.load(open(os.path.join(d, "summary.json")))["rows"]:
+                rows.append(dict(r, world_model=world, planner=ORACLE, version=version))
     for world in ["replay", "reactive-social-force", "reactive-porca"]:
         for dataset in ["dut", "citr"]:
             d = os.path.join(runs, f"{world}_{dataset}")
@@ -129,9 +138,11 @@ def main():
         os.replace(doc + ".tmp", doc)
 
 
-PLANNERS = ["const-speed", "reactive", "dynamic-hybrid-astar", "pomdp-pref-vel", "pomdp-porca"]
+ORACLE = "pomdp-porca (told the world's model)"
+PLANNERS = ["const-speed", "reactive", "dynamic-hybrid-astar", "pomdp-pref-vel", "pomdp-porca", ORACLE]
 SCENARIOS = ["stationary_crowd", "oncoming_crowd", "plaza_150"]
-WORLDS = ["porca", "orca", "social-force"]
+WORLDS = ["porca", "orca", "social-force", "social-force, 1/9 s"]
+RUN_OF = {"social-force, 1/9 s": "social-force_substeps3"}  # the run directory of a world
 CLIP_WORLDS = ["replay", "reactive-social-force", "reactive-porca"]
 
 
@@ -173,6 +184,8 @@ def tables(rows):
             cells = []
             for w in WORLDS:
                 r = find(rows, sc, w, pl)
+                if r is None and pl == ORACLE and w == "porca":
+                    r = find(rows, sc, w, "pomdp-porca")  # in the PORCA world the planner is told its model
                 cells.append("-" if r is None else f"{r['success_rate']['value']:.2f} / {rate(r['collision_rate'])} / {num(r['travel_time_s'])}")
             out.append(f"| {pl} | " + " | ".join(cells) + " |")
         out.append("")
@@ -203,7 +216,7 @@ def claims(rows):
     than the planners that do not model interaction, and is faster than the other POMDP planner and
     the reactive one, with the same success."""
     out = ["| world | scenario | claim | result |", "|---|---|---|---|"]
-    worlds = [(w, sc) for w in WORLDS for sc in SCENARIOS] + \
+    worlds = [(w, sc) for w in WORLDS for sc in SCENARIOS if find(rows, sc, w, "pomdp-porca")] + \
              [(w, ds) for w in CLIP_WORLDS for ds in ["dut_clips", "citr_clips"] if find(rows, ds, w, "pomdp-porca")]
     for w, sc in worlds:
         us = find(rows, sc, w, "pomdp-porca")

@@ -29,8 +29,8 @@ def p(x, digits):
     return "-" if x is None else f"{x:.{digits}f}"
 
 s = json.load(open(sys.argv[1] if len(sys.argv) > 1 else "results/table2/summary.json"))
-print("| scenario | planner | collision rate: ours [95%] / paper | travel time s: ours / paper | accel+decel: ours / paper | success rate: ours / paper |")
-print("|---|---|---|---|---|---|")
+print("| scenario | planner | collision rate over arrivals (the paper's): ours [95%] / paper | collision rate over all trials: ours [95%] | travel time s: ours / paper | accel+decel: ours / paper | success rate: ours / paper |")
+print("|---|---|---|---|---|---|---|")
 order = ["stationary_crowd", "oncoming_crowd", "plaza_150"]
 for sc in order:
     for r in s["rows"]:
@@ -38,5 +38,6 @@ for sc in order:
             continue
         pp = paper.get((sc, r["planner"]), (None, None, None, None))
         print(f"| {sc} | {r['planner']} | {fmt(r['collision_rate'], 3)} / {p(pp[0], 3)} | "
+              f"{fmt(r['collision_rate_all_trials'], 3)} | "
               f"{fmt(r['travel_time_s'], 2)} / {p(pp[1], 2)} | {fmt(r['accel_decel'], 1)} / {p(pp[2], 1)} | "
               f"{fmt(r['success_rate'], 3)} / {p(pp[3], 3)} |")

@@ -11,14 +11,22 @@ resume() { [ -f "$1/manifest.json" ] && echo --resume || true; }  # continue a s
 data=${1:?usage: scripts/robustness.sh DATA_DIR [PORCA_BINARY]}
 porca=${2:-build/release/apps/porca}
 runs=runs/robustness
-trials=${ROBUSTNESS_TRIALS:-100}
+trials=${ROBUSTNESS_TRIALS:-300}  # docs/PROTOCOL.md, section 7
 
-# 1. The three scenarios with the world's crowd swapped (the planners' models stay as they are).
-# ROBUSTNESS_CLIPS_ONLY=1 skips this part (e.g. while another process runs it).
+# 1. The three scenarios with the world's crowd swapped (the planners' models stay as they are),
+# the matched-model control (POMDP-PORCA told the world's model), and the social force crowd in
+# a 1/9 s world (three physics steps per planner period), so that its stiffer forces are not an
+# artefact of the 1/3 s step. ROBUSTNESS_CLIPS_ONLY=1 skips this part.
 if [ -z "${ROBUSTNESS_CLIPS_ONLY:-}" ]; then
   for model in porca orca social-force; do
     "$porca" bench --trials "$trials" --set crowd.model="$model" --out "$runs/$model" $(resume "$runs/$model")
   done
+  for model in orca social-force; do
+    "$porca" bench --trials "$trials" --set crowd.model="$model" --planners pomdp-porca \
+      --param pomdp-porca.motion_model="$model" --out "$runs/matched_$model" $(resume "$runs/matched_$model")
+  done
+  "$porca" bench --trials "$trials" --set crowd.model=social-force --set simulation.substeps=3 \
+    --out "$runs/social-force_substeps3" $(resume "$runs/social-force_substeps3")
 fi
 
 # 2. Every DUT and CITR clip, replayed and reactive (social force, then PORCA).
@@ -49,4 +57,5 @@ for crowd in reactive-social-force reactive-porca; do
   bench_clips "$runs/clips/$crowd" citr 4 "$runs/${crowd}_citr"
 done
 
-[ -n "${ROBUSTNESS_CLIPS_ONLY:-}" ] || python3 scripts/make_robustness.py "$runs" results/robustness
+[ -n "${ROBUSTNESS_CLIPS_ONLY:-}" ] || python3 scripts/make_robustness.py "$runs" results/robustness \
+  scripts/robustness_notes.md docs/ROBUSTNESS.md

@@ -93,6 +93,14 @@ add_test(NAME Replay.VideoHasAFramePerStepAndMovesAsTheTrace
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/viz/replay_video_test.py $<TARGET_FILE:porca>)
 set_tests_properties(Replay.VideoHasAFramePerStepAndMovesAsTheTrace PROPERTIES TIMEOUT 600)
 
+# The committed Table II is what the code does (docs/PROTOCOL.md, section 8): its manifest names the
+# protocol now in force, and the cheapest two trials of every row rerun to the same lines. Release
+# only (the asan test preset excludes it): it reruns POMDP trials at full budget.
+add_test(NAME Results.TheHeadlineTableIsWhatTheCodeDoes
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_headline.py $<TARGET_FILE:porca>
+                 ${PROJECT_SOURCE_DIR}/results/table2 --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(Results.TheHeadlineTableIsWhatTheCodeDoes PROPERTIES TIMEOUT 600)
+
 # A contributor's proof (CONTRIBUTING.md): a toy planner, a toy crowd model and a toy metric, each
 # one file entered in one list (tests/extensions/list.cpp), linked into the CLI of the test build
 # only (porca_toys), and run through bench, run, plot and list end to end.
