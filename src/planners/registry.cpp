@@ -20,6 +20,7 @@ std::vector<const PlannerSpec*>& planner_list() {
       &dynamic_hybrid_astar_spec(),
       &pomdp_pref_vel_spec(),
       &pomdp_porca_spec(),
+      &pomdp_adaptive_spec(),
   };
   return specs;
 }

@@ -214,5 +214,41 @@ TEST(RunCli, EveryBaselineRunsOnEveryScenario) {
   }
 }
 
+TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood) {
+  // With PORCA the only behaviour, the adaptive belief is the intention belief under the model
+  // likelihood, and the search is POMDP-PORCA's: every step the same but the behaviours it traces.
+  TempDir dir;
+  const std::string base = "run --scenario " + kScenarios + "oncoming_crowd.json --seed 3 --set simulation.time_limit=8 ";
+  ASSERT_EQ(run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_social_force=0 "
+                             "--param pomdp-adaptive.prior_oblivious=0 --trace " + dir.file("a.json")).status, 0);
+  ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model --trace " +
+                      dir.file("p.json")).status, 0);
+  auto a = nlohmann::json::parse(read_text(dir.file("a.json")));
+  const auto p = nlohmann::json::parse(read_text(dir.file("p.json")));
+  ASSERT_EQ(a["steps"].size(), p["steps"].size());
+  int traced = 0;
+  for (auto& step : a["steps"]) {
+    if (step.contains("decision") && step["decision"].contains("behaviours")) {
+      for (const auto& b : step["decision"]["behaviours"]) {
+        ASSERT_EQ(b[1].size(), 1u);
+        EXPECT_NEAR(b[1][0].get<double>(), 1.0, 1e-12);  // a sum of the intentions' shares
+      }
+      step["decision"].erase("behaviours");
+      ++traced;
+    }
+  }
+  EXPECT_GT(traced, 10);
+  EXPECT_EQ(a["steps"], p["steps"]);
+  // With all three, a run reports its belief in each behaviour.
+  const auto r = run_porca(base + "--planner pomdp-adaptive");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out)["planner_stats"];
+  for (const char* k : {"p_porca", "p_social_force", "p_oblivious"}) EXPECT_TRUE(stats.contains(k)) << stats.dump();
+  const auto bad = run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_porca=0 "
+                                    "--param pomdp-adaptive.prior_social_force=0 --param pomdp-adaptive.prior_oblivious=0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("at least one > 0"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace porca::testing

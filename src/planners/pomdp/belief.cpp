@@ -1,5 +1,6 @@
 #include "planners/pomdp/belief.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/preferred_velocity.h"
@@ -8,7 +9,7 @@
 namespace porca::planners {
 
 IntentionBelief::IntentionBelief(std::vector<sim::Vec2> goals, const BeliefParams& params)
-    : goals_(std::move(goals)), params_(params) {
+    : goals_(std::move(goals)), params_(params), behaviours_{Behaviour{}} {
   if (params_.likelihood == Likelihood::kModel) {
     throw InputError("the model likelihood of the intention belief needs a motion model");
   }
@@ -16,18 +17,62 @@ IntentionBelief::IntentionBelief(std::vector<sim::Vec2> goals, const BeliefParam
 
 IntentionBelief::IntentionBelief(const sim::Scenario& scenario, const models::MotionModel& model,
                                  const BeliefParams& params)
-    : goals_(scenario.goals), params_(params), scenario_(&scenario), model_(&model) {}
+    : goals_(scenario.goals), params_(params),
+      behaviours_{Behaviour{params.likelihood == Likelihood::kModel ? &model : nullptr, 1.0}}, scenario_(&scenario) {}
+
+IntentionBelief::IntentionBelief(const sim::Scenario& scenario, std::vector<Behaviour> behaviours,
+                                 const BeliefParams& params)
+    : goals_(scenario.goals), params_(params), behaviours_(std::move(behaviours)), scenario_(&scenario) {
+  double total = 0.0;
+  for (const auto& b : behaviours_) {
+    if (!(b.prior > 0.0) || !std::isfinite(b.prior)) throw InputError("a behaviour's prior must be > 0");
+    total += b.prior;
+  }
+  if (behaviours_.empty()) throw InputError("the belief needs at least one behaviour");
+  for (auto& b : behaviours_) b.prior /= total;
+}
+
+bool IntentionBelief::with_model() const {
+  return std::any_of(behaviours_.begin(), behaviours_.end(), [](const Behaviour& b) { return b.model != nullptr; });
+}
+
+std::vector<double> IntentionBelief::initial() const {
+  const std::size_t k = static_cast<std::size_t>(intentions());
+  std::vector<double> p(k * behaviours_.size());
+  for (std::size_t b = 0; b < behaviours_.size(); ++b) {
+    // One behaviour: exactly 1 / k, as before behaviours were tracked.
+    const double each = behaviours_.size() == 1 ? 1.0 / static_cast<double>(k) : behaviours_[b].prior / static_cast<double>(k);
+    std::fill_n(p.begin() + static_cast<std::ptrdiff_t>(b * k), k, each);
+  }
+  return p;
+}
+
+std::vector<double> IntentionBelief::joint(int id) const {
+  const auto it = tracks_.find(id);
+  return it != tracks_.end() ? it->second.p : initial();
+}
 
 std::vector<double> IntentionBelief::distribution(int id) const {
-  const auto it = tracks_.find(id);
-  if (it != tracks_.end()) return it->second.p;
-  return std::vector<double>(static_cast<std::size_t>(intentions()), 1.0 / intentions());
+  std::vector<double> p = joint(id);
+  if (behaviours_.size() == 1) return p;
+  const std::size_t k = static_cast<std::size_t>(intentions());
+  std::vector<double> marginal(k, 0.0);
+  for (std::size_t h = 0; h < p.size(); ++h) marginal[h % k] += p[h];
+  return marginal;
+}
+
+std::vector<double> IntentionBelief::behaviours(int id) const {
+  const std::vector<double> p = joint(id);
+  const std::size_t k = static_cast<std::size_t>(intentions());
+  std::vector<double> marginal(behaviours_.size(), 0.0);
+  for (std::size_t h = 0; h < p.size(); ++h) marginal[h / k] += p[h];
+  return marginal;
 }
 
 void IntentionBelief::predict_with_model(double dt) {
   const std::size_t n = previous_.pedestrians.size();
   const std::size_t k = static_cast<std::size_t>(intentions());
-  model_velocity_.resize(n * k);
+  model_velocity_.resize(n * k * behaviours_.size());
   agents_.resize(n);
   updates_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -39,60 +84,70 @@ void IntentionBelief::predict_with_model(double dt) {
     a.radius = o.radius;
   }
   const models::VehicleAgent va = sim::vehicle_agent(scenario_->vehicle, previous_.vehicle, previous_.speed);
-  for (std::size_t g = 0; g < k; ++g) {
-    for (auto& a : agents_) {
-      a.pref_velocity = g < goals_.size() ? models::preferred_velocity_toward(
-                                                a.position, goals_[g], params_.pref_speed, dt)
-                                          : sim::Vec2::Zero();
+  for (std::size_t b = 0; b < behaviours_.size(); ++b) {
+    const models::MotionModel* model = behaviours_[b].model;
+    if (model == nullptr) continue;  // Pref-Vel needs no crowd step
+    for (std::size_t g = 0; g < k; ++g) {
+      for (auto& a : agents_) {
+        a.pref_velocity = g < goals_.size() ? models::preferred_velocity_toward(
+                                                  a.position, goals_[g], params_.pref_speed, dt)
+                                            : sim::Vec2::Zero();
+      }
+      if (n > 0) {
+        models::CrowdView view{agents_, scenario_->obstacle_set.get(), {&va, 1}};
+        model->compute(view, dt, updates_, workspace_);
+      }
+      for (std::size_t i = 0; i < n; ++i) model_velocity_[(b * k + g) * n + i] = updates_[i].velocity;
     }
-    if (n > 0) {
-      models::CrowdView view{agents_, scenario_->obstacle_set.get(), {&va, 1}};
-      model_->compute(view, dt, updates_, workspace_);
-    }
-    for (std::size_t i = 0; i < n; ++i) model_velocity_[g * n + i] = updates_[i].velocity;
   }
+}
+
+sim::Vec2 IntentionBelief::expected_velocity(std::size_t b, std::size_t g, int previous_index,
+                                             const sim::Vec2& position, double dt) const {
+  if (behaviours_[b].model != nullptr) {
+    if (previous_index < 0) return sim::Vec2::Zero();
+    const std::size_t k = static_cast<std::size_t>(intentions());
+    const std::size_t n = previous_.pedestrians.size();
+    return model_velocity_[(b * k + g) * n + static_cast<std::size_t>(previous_index)];
+  }
+  if (g >= goals_.size()) return sim::Vec2::Zero();
+  const sim::Vec2 to = goals_[g] - position;
+  const double d = to.norm();
+  // Near its goal an intention predicts slowing down to arrive.
+  return d > 1e-9 ? sim::Vec2(std::min(params_.pref_speed, d / dt) * to / d) : sim::Vec2::Zero();
 }
 
 void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int previous_index) {
   const std::size_t k = static_cast<std::size_t>(intentions());
-  const std::size_t n = previous_.pedestrians.size();
+  const std::size_t m = t.p.size();
   double total = 0.0;
-  for (std::size_t i = 0; i < k; ++i) {
-    sim::Vec2 expected = sim::Vec2::Zero();
-    if (previous_index >= 0) {
-      expected = model_velocity_[i * n + static_cast<std::size_t>(previous_index)];
-    } else if (i < goals_.size()) {
-      const sim::Vec2 to = goals_[i] - t.position;
-      const double d = to.norm();
-      // Near its goal an intention predicts slowing down to arrive.
-      if (d > 1e-9) expected = std::min(params_.pref_speed, d / dt) * to / d;
-    }
+  for (std::size_t h = 0; h < m; ++h) {
+    const sim::Vec2 expected = expected_velocity(h / k, h % k, previous_index, t.position, dt);
     const double like = std::exp(-(v - expected).squaredNorm() / (2.0 * params_.sigma * params_.sigma));
-    t.p[i] *= like;
-    total += t.p[i];
+    t.p[h] *= like;
+    total += t.p[h];
   }
-  for (std::size_t i = 0; i < k; ++i) {
-    const double normalised = total > 0 ? t.p[i] / total : 1.0 / static_cast<double>(k);
-    t.p[i] = (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(k);
+  for (std::size_t h = 0; h < m; ++h) {
+    const double normalised = total > 0 ? t.p[h] / total : 1.0 / static_cast<double>(m);
+    t.p[h] = (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m);
   }
 }
 
 void IntentionBelief::update(const sim::Observation& obs) {
-  const std::size_t n = static_cast<std::size_t>(intentions());
-  const bool with_model = params_.likelihood == Likelihood::kModel;
+  const bool model_based = with_model();
   const double model_dt = obs.time - previous_.time;
-  if (with_model && has_previous_ && model_dt > 1e-9) predict_with_model(model_dt);
+  if (model_based && has_previous_ && model_dt > 1e-9) predict_with_model(model_dt);
   for (const auto& ped : obs.pedestrians) {
     auto it = tracks_.find(ped.id);
     if (it == tracks_.end()) {
-      tracks_.emplace(ped.id, Track{ped.position, obs.time, std::vector<double>(n, 1.0 / static_cast<double>(n))});
+      tracks_.emplace(ped.id, Track{ped.position, obs.time, initial()});
       continue;
     }
     Track& t = it->second;
     const double dt = obs.time - t.time;
     if (dt <= 1e-9) continue;
     int index = -1;  // the pedestrian's place in the previous observation (model likelihood)
-    if (with_model) {
+    if (model_based) {
       const auto p = previous_index_.find(ped.id);
       // Unseen in the previous observation: no model prediction; wait for the next one.
       if (p == previous_index_.end() || !(model_dt > 1e-9)) {
@@ -113,7 +168,7 @@ void IntentionBelief::update(const sim::Observation& obs) {
       ++it;
     }
   }
-  if (with_model) {
+  if (model_based) {
     previous_.time = obs.time;
     previous_.vehicle = obs.vehicle;
     previous_.speed = obs.speed;

@@ -15,6 +15,11 @@
 //    only, so one step with everybody given intention g answers for every pedestrian at once.
 // docs/PLANNERS.md compares the two on the benchmark's crowds (porca belief-eval).
 // Pedestrians seen for the first time start uniform; those unseen for `forget_after` are dropped.
+//
+// With several behaviours (the adaptive POMDP), the belief is over pairs (behaviour, intention):
+// each behaviour predicts with its own model (a null one: Pref-Vel, the oblivious walker), the
+// same Gaussian weighs every pair, and a new pedestrian starts from the behaviours' prior times a
+// uniform intention. distribution() is then the intention's marginal, behaviours() the other.
 #pragma once
 
 #include <unordered_map>
@@ -36,6 +41,12 @@ struct BeliefParams {
   Likelihood likelihood = Likelihood::kPrefVel;
 };
 
+/// One way a person may move, for the belief: its model (null: oblivious, Pref-Vel) and prior.
+struct Behaviour {
+  const models::MotionModel* model = nullptr;
+  double prior = 1.0;  ///< > 0; the priors are normalised.
+};
+
 class IntentionBelief {
  public:
   /// `goals`: the intentions' goal points; the last intention index (goals.size()) is "stop".
@@ -45,13 +56,20 @@ class IntentionBelief {
   IntentionBelief(const sim::Scenario& scenario, const models::MotionModel& model,
                   const BeliefParams& params);
   IntentionBelief(sim::Scenario&&, const models::MotionModel&, const BeliefParams&) = delete;  ///< would dangle
+  /// Over behaviours x intentions; params.likelihood is not read (each behaviour's model is).
+  IntentionBelief(const sim::Scenario& scenario, std::vector<Behaviour> behaviours, const BeliefParams& params);
 
   void update(const sim::Observation& obs);
 
   int intentions() const { return static_cast<int>(goals_.size()) + 1; }
   int stop_index() const { return static_cast<int>(goals_.size()); }
-  /// The distribution of pedestrian `id` (uniform when unknown).
+  /// The intention distribution of pedestrian `id` (uniform when unknown).
   std::vector<double> distribution(int id) const;
+  int behaviour_count() const { return static_cast<int>(behaviours_.size()); }
+  /// The behaviour distribution of pedestrian `id` (the prior when unknown).
+  std::vector<double> behaviours(int id) const;
+  /// The joint distribution: entry b * intentions() + g for behaviour b and intention g.
+  std::vector<double> joint(int id) const;
   bool tracked(int id) const { return tracks_.count(id) > 0; }
   std::size_t size() const { return tracks_.size(); }
 
@@ -61,15 +79,22 @@ class IntentionBelief {
     double time;
     std::vector<double> p;
   };
-  /// Per pedestrian of the previous observation and intention: the velocity the model predicts
-  /// (model_velocity_[intention * n + index]).
+  /// Per pedestrian of the previous observation, behaviour and intention: the velocity the
+  /// behaviour's model predicts (model_velocity_[(behaviour * intentions + intention) * n + index]).
   void predict_with_model(double dt);
   void multiply(Track& t, const sim::Vec2& observed_velocity, double dt, int previous_index);
 
+  /// The prediction of intention `g` under behaviour `b` for a pedestrian (its index in the
+  /// previous observation, or -1) at `position`.
+  sim::Vec2 expected_velocity(std::size_t b, std::size_t g, int previous_index, const sim::Vec2& position,
+                              double dt) const;
+  std::vector<double> initial() const;
+  bool with_model() const;
+
   std::vector<sim::Vec2> goals_;
   BeliefParams params_;
+  std::vector<Behaviour> behaviours_;  ///< At least one; priors normalised.
   const sim::Scenario* scenario_ = nullptr;
-  const models::MotionModel* model_ = nullptr;
   std::unordered_map<int, Track> tracks_;
   // kModel: the previous observation and the scratch of its crowd steps.
   sim::Observation previous_;

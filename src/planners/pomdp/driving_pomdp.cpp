@@ -8,6 +8,7 @@
 
 #include "models/preferred_velocity.h"
 #include "models/rounding.h"
+#include "models/simple_models.h"
 #include "models/vehicle_footprint.h"
 #include "sim/vehicle.h"
 
@@ -23,13 +24,62 @@ DrivingPomdp::DrivingPomdp(const sim::Scenario& scenario, const models::MotionMo
 }
 
 namespace {
+const models::MotionModel& first_model(const std::vector<const models::MotionModel*>& behaviours) {
+  for (const auto* m : behaviours) {
+    if (m != nullptr) return *m;
+  }
+  static const models::PrefVel pref_vel;  // an all-oblivious crowd
+  return pref_vel;
+}
+}  // namespace
+
+DrivingPomdp::DrivingPomdp(const sim::Scenario& scenario, std::vector<const models::MotionModel*> behaviours,
+                           const sim::Path& path, const DrivingPomdpParams& params,
+                           std::vector<models::VehicleAgent> others)
+    : DrivingPomdp(scenario, first_model(behaviours), path, params, std::move(others)) {
+  if (behaviours.size() > 1 || (behaviours.size() == 1 && behaviours[0] == nullptr)) behaviours_ = std::move(behaviours);
+}
+
+bool DrivingPomdp::agents_independent() const {
+  if (behaviours_.empty()) return model_.agents_independent();
+  return std::all_of(behaviours_.begin(), behaviours_.end(),
+                     [](const models::MotionModel* m) { return m == nullptr || m->agents_independent(); });
+}
+
+void DrivingPomdp::compute_mixed(models::CrowdView view, const State& s, Scratch& scratch) const {
+  const std::size_t n = s.pedestrians.size();
+  const std::span<const unsigned char> near = view.simulated;  // the rollouts' range, if any
+  for (std::size_t i = 0; i < n; ++i) {
+    scratch.updates[i] = {models::preferred_velocity_within_max(scratch.agents[i]), scratch.agents[i].patience, true};
+  }
+  scratch.behaviour_updates.resize(n);
+  scratch.of_behaviour.resize(n);
+  for (std::size_t b = 0; b < behaviours_.size(); ++b) {
+    if (behaviours_[b] == nullptr) continue;  // oblivious: Pref-Vel, set above
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool mine = s.pedestrians[i].behaviour == static_cast<int>(b) && (near.empty() || near[i] != 0);
+      scratch.of_behaviour[i] = mine;
+      any = any || mine;
+    }
+    if (!any) continue;
+    view.simulated = scratch.of_behaviour;
+    behaviours_[b]->compute(view, scenario_.simulation.planner_period, scratch.behaviour_updates, scratch.workspace);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (scratch.of_behaviour[i]) scratch.updates[i] = scratch.behaviour_updates[i];
+    }
+  }
+}
+
+namespace {
 bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 }  // namespace
 
 bool DrivingPomdp::Pedestrian::same_bits(const Pedestrian& o) const {
   return same(position.x(), o.position.x()) && same(position.y(), o.position.y()) &&
          same(velocity.x(), o.velocity.x()) && same(velocity.y(), o.velocity.y()) &&
-         same(patience, o.patience) && same(radius, o.radius) && intention == o.intention;
+         same(patience, o.patience) && same(radius, o.radius) && intention == o.intention &&
+         behaviour == o.behaviour;
 }
 
 void DrivingPomdp::reset_scratch(Scratch& scratch) const {
@@ -138,7 +188,7 @@ void DrivingPomdp::move_pedestrians(State& s, std::span<const double> normals, S
     }
     // (A model whose agents move independently ignores the marks: none to make.)
     if (rollout && params_.rollout_model_range < std::numeric_limits<double>::infinity() &&
-        !model_.agents_independent()) {
+        !agents_independent()) {
       const models::Footprint footprint(va);
       scratch.simulated.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
@@ -147,7 +197,11 @@ void DrivingPomdp::move_pedestrians(State& s, std::span<const double> normals, S
       }
       view.simulated = scratch.simulated;
     }
-    model_.compute(view, period, scratch.updates, scratch.workspace);
+    if (behaviours_.empty()) {
+      model_.compute(view, period, scratch.updates, scratch.workspace);
+    } else {
+      compute_mixed(view, s, scratch);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     Pedestrian& p = s.pedestrians[i];
@@ -213,7 +267,7 @@ std::uint64_t DrivingPomdp::observation(const State& s, std::uint64_t crowd) con
 double DrivingPomdp::advance_pedestrians(State& s, std::uint64_t random, Scratch& scratch, bool rollout) const {
   // An independent crowd moves the same under every action, in the tree and in rollouts alike
   // (the rollouts' model range changes nothing when no one interacts): crowd_memo.h.
-  const bool memo = model_.agents_independent();
+  const bool memo = agents_independent();
   const std::size_t n = s.pedestrians.size();
   if (memo) {
     const CrowdMemo<Pedestrian>::Move move = scratch.memo.find(random, s.pedestrians);

@@ -103,6 +103,8 @@ class DrivingPomdp {
     double patience = 1.0;
     double radius = 0.3;
     int intention = 0;  ///< A goal index; goals.size() is "stop".
+    /// How this person moves: an index into the POMDP's behaviours (0 when it has one model).
+    int behaviour = 0;
     /// Equal in every field's bits (CrowdMemo's test: -0.0 is not 0.0 here).
     bool same_bits(const Pedestrian& o) const;
   };
@@ -125,6 +127,8 @@ class DrivingPomdp {
     std::vector<unsigned char> simulated;  ///< Rollouts: which pedestrians the model moves.
     std::vector<models::VehicleAgent> vehicles;  ///< Ours, then the other vehicles, this step.
     StepNoise noise;  ///< The steps' normals by stream value.
+    std::vector<models::AgentUpdate> behaviour_updates;  ///< One behaviour's pass (mixed crowds).
+    std::vector<unsigned char> of_behaviour;  ///< That pass's marks.
     /// The pedestrians' moves by stream value, when the crowd model's agents move independently.
     CrowdMemo<Pedestrian> memo;
   };
@@ -140,6 +144,14 @@ class DrivingPomdp {
   /// Keeps references to the scenario and the path: temporaries would dangle.
   DrivingPomdp(sim::Scenario&&, const models::MotionModel&, const sim::Path&, const DrivingPomdpParams&,
                std::vector<models::VehicleAgent> = {}) = delete;
+  /// A crowd of several behaviours (the adaptive POMDP, docs/PLANNERS.md): pedestrian i moves by
+  /// behaviours[p.behaviour], a null entry meaning oblivious (Pref-Vel toward its intention,
+  /// blind to the vehicle and to the others). Each model sees every pedestrian as a neighbour,
+  /// whatever theirs: a step is everybody's reaction to the same snapshot. The models must
+  /// outlive the POMDP; `model` (the first non-null behaviour) is what rollouts fall back to.
+  DrivingPomdp(const sim::Scenario& scenario, std::vector<const models::MotionModel*> behaviours,
+               const sim::Path& path, const DrivingPomdpParams& params,
+               std::vector<models::VehicleAgent> others = {});
 
   int num_actions() const { return 3; }
   /// A scratch that acts as a fresh one, its tables' memory kept (normals are pure values; the
@@ -189,8 +201,14 @@ class DrivingPomdp {
   /// (crowd_observation(s), which the actions of one step share).
   std::uint64_t observation(const State& s, std::uint64_t crowd) const;
 
+  /// The pedestrians' velocities for this step (scratch.updates) from the behaviours' models,
+  /// each computing its own pedestrians (a mixed crowd).
+  void compute_mixed(models::CrowdView view, const State& s, Scratch& scratch) const;
+  bool agents_independent() const;
+
   const sim::Scenario& scenario_;
   const models::MotionModel& model_;
+  std::vector<const models::MotionModel*> behaviours_;  ///< Empty: every pedestrian by model_.
   const sim::Path& path_;
   DrivingPomdpParams params_;
   double dv_;  ///< Speed change of one action (m/s).

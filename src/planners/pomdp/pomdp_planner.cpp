@@ -33,9 +33,9 @@ PomdpConfig pomdp_defaults(std::string motion_model) {
   return c;
 }
 
-core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model) {
+core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model, bool adaptive = false) {
   using F = core::Fields<PomdpConfig>;
-  return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), {
+  std::vector<core::Field<PomdpConfig>> fields = {
       F::integer("scenarios", in(1.0, 100000.0), [](auto& c) -> auto& { return c.despot.scenarios; },
                  "K: sampled scenarios (particles) per search; the paper's is 100"),
       F::integer("trials", in(0.0, 1e7), [](auto& c) -> auto& { return c.despot.max_trials; },
@@ -108,9 +108,22 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                 },
                 "what an intention predicts in the belief update: pref-vel walks straight to the goal, model uses "
                 "the planner's motion model"),
-      F::choice("motion_model", sim::model_names(), &PomdpConfig::motion_model,
-                "the pedestrians' model inside the POMDP"),
-  });
+  };
+  if (!adaptive) {
+    fields.push_back(F::choice("motion_model", sim::model_names(), &PomdpConfig::motion_model,
+                               "the pedestrians' model inside the POMDP"));
+    return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), std::move(fields));
+  }
+  // The adaptive belief weighs every behaviour by its own model: no likelihood to choose.
+  std::erase_if(fields, [](const core::Field<PomdpConfig>& f) { return f.spec.name == "belief_likelihood"; });
+  fields.push_back(F::number("prior_porca", "", in(0.0, 1.0), [](auto& c) -> auto& { return c.behaviours.porca; },
+                             "prior weight of a person who yields to the vehicle (PORCA)"));
+  fields.push_back(F::number("prior_social_force", "", in(0.0, 1.0),
+                             [](auto& c) -> auto& { return c.behaviours.social_force; },
+                             "prior weight of a person pushed by social forces"));
+  fields.push_back(F::number("prior_oblivious", "", in(0.0, 1.0), [](auto& c) -> auto& { return c.behaviours.oblivious; },
+                             "prior weight of a person who ignores the vehicle and the others (Pref-Vel)"));
+  return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), std::move(fields));
 }
 
 PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
@@ -135,7 +148,42 @@ PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
 const core::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner) {
   static const core::FieldTable<PomdpConfig> porca = make_pomdp_fields("porca");
   static const core::FieldTable<PomdpConfig> pref_vel = make_pomdp_fields("pref-vel");
+  static const core::FieldTable<PomdpConfig> adaptive = make_pomdp_fields("porca", true);
+  if (planner == "pomdp-adaptive") return adaptive;
   return planner == "pomdp-porca" ? porca : pref_vel;
+}
+
+const PlannerSpec& pomdp_adaptive_spec() {
+  static const PlannerSpec spec = make_planner_spec<PomdpConfig>(
+      "pomdp-adaptive", "DESPOT on a POMDP whose belief tracks each person's behaviour (PORCA, social force, oblivious) "
+                        "as well as intention",
+      pomdp_fields("pomdp-adaptive"),
+      [](const PomdpConfig& c, const ScenarioContext& context) {
+        const auto& sc = context.scenario();
+        std::vector<std::unique_ptr<models::MotionModel>> models;
+        std::vector<double> priors;
+        const auto add = [&](double prior, const char* model) {
+          if (prior <= 0.0) return;
+          models.push_back(model ? sim::make_model(model, sc.crowd.params, sc.file, "/crowd/params") : nullptr);
+          priors.push_back(prior);
+        };
+        add(c.behaviours.porca, "porca");
+        add(c.behaviours.social_force, "social-force");
+        add(c.behaviours.oblivious, nullptr);
+        return std::make_unique<PomdpPlanner>("pomdp-adaptive", context.shared_scenario(), std::move(models), priors,
+                                              c.despot, c.pomdp, c.belief);
+      },
+      [](const PomdpConfig& c, const std::string& planner) {
+        if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
+          throw InputError("--param " + planner + ".time_per_move: must be > 0 when " + planner + ".trials=0");
+        }
+        const auto& b = c.behaviours;
+        if (!(b.porca > 0.0 || b.social_force > 0.0 || b.oblivious > 0.0)) {
+          throw InputError("--param " + planner + ".prior_porca, prior_social_force, prior_oblivious: all are 0 "
+                           "(allowed: [0, 1] each, at least one > 0)");
+        }
+      });
+  return spec;
 }
 
 const PlannerSpec& pomdp_pref_vel_spec() {
@@ -150,11 +198,40 @@ const PlannerSpec& pomdp_porca_spec() {
   return spec;
 }
 
+namespace {
+std::vector<std::unique_ptr<models::MotionModel>> one(std::unique_ptr<models::MotionModel> model) {
+  std::vector<std::unique_ptr<models::MotionModel>> v;
+  v.push_back(std::move(model));
+  return v;
+}
+std::vector<Behaviour> behaviours_of(const std::vector<std::unique_ptr<models::MotionModel>>& models,
+                                     const std::vector<double>& priors) {
+  std::vector<Behaviour> b;
+  for (std::size_t i = 0; i < models.size(); ++i) b.push_back({models[i].get(), priors.at(i)});
+  return b;
+}
+/// The statistic of the mean belief in a behaviour (a literal, as PlannerStat needs).
+const char* behaviour_stat(const models::MotionModel* m) {
+  if (m == nullptr) return "p_oblivious";
+  if (m->name() == "porca") return "p_porca";
+  if (m->name() == "social-force") return "p_social_force";
+  return "p_other";
+}
+}  // namespace
+
 PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
                            const DrivingPomdpParams& pomdp, const BeliefParams& belief)
-    : name_(std::move(name)), scenario_(scenario), model_(std::move(model)),
-      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, *model_, belief) {}
+    : name_(std::move(name)), scenario_(scenario), models_(one(std::move(model))),
+      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, *models_[0], belief) {}
+
+PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
+                           std::vector<std::unique_ptr<models::MotionModel>> models, const std::vector<double>& priors,
+                           const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief)
+    : name_(std::move(name)), scenario_(scenario), models_(std::move(models)),
+      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, behaviours_of(models_, priors), belief) {
+  for (const auto& m : models_) behaviours_.push_back(m.get());
+}
 
 sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   belief_.update(obs);
@@ -171,7 +248,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   std::vector<std::vector<double>> dist;
   nearest_ids_.clear();
   for (const auto& [d, i] : near) {
-    dist.push_back(belief_.distribution(obs.pedestrians[i].id));
+    dist.push_back(belief_.joint(obs.pedestrians[i].id));
     nearest_ids_.push_back(obs.pedestrians[i].id);
   }
 
@@ -196,10 +273,14 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
         u -= pr[static_cast<std::size_t>(k)];
         ++k;
       }
-      p.intention = k;
+      // Entry k of the joint is behaviour k / intentions and intention k % intentions.
+      p.intention = k % belief_.intentions();
+      p.behaviour = k / belief_.intentions();
     }
   }
-  const DrivingPomdp pomdp(*scenario_, *model_, *obs.path, pomdp_params_, obs.vehicles);
+  const DrivingPomdp pomdp = behaviours_.empty()
+                                 ? DrivingPomdp(*scenario_, *models_[0], *obs.path, pomdp_params_, obs.vehicles)
+                                 : DrivingPomdp(*scenario_, behaviours_, *obs.path, pomdp_params_, obs.vehicles);
   if (despot_) {
     despot_->set_model(pomdp);
   } else {
@@ -215,6 +296,17 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
                    {"depth", static_cast<double>(ds.max_depth)},
                    {"lower", ds.lower},
                    {"upper", ds.upper}};
+  if (!behaviours_.empty()) {
+    // How much of the crowd near the vehicle the belief takes for each behaviour (mean marginal).
+    std::vector<double> mean(behaviours_.size(), 0.0);
+    for (const int id : nearest_ids_) {
+      const auto b = belief_.behaviours(id);
+      for (std::size_t k = 0; k < b.size(); ++k) mean[k] += b[k] / static_cast<double>(nearest_ids_.size());
+    }
+    for (std::size_t k = 0; k < mean.size(); ++k) {
+      stats_.values.push_back({behaviour_stat(behaviours_[k]), mean[k]});
+    }
+  }
   stats_.timeout = ds.memory_bound_reached;
   sim::Command c;
   c.action = speed_action(a);
@@ -228,6 +320,12 @@ nlohmann::json PomdpPlanner::decision_info() const {
   info["beliefs"] = nlohmann::json::array();
   for (std::size_t k = 0; k < nearest_ids_.size() && k < kTracedBeliefs; ++k) {
     info["beliefs"].push_back({nearest_ids_[k], belief_.distribution(nearest_ids_[k])});
+  }
+  if (!behaviours_.empty()) {
+    info["behaviours"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < nearest_ids_.size() && k < kTracedBeliefs; ++k) {
+      info["behaviours"].push_back({nearest_ids_[k], belief_.behaviours(nearest_ids_[k])});
+    }
   }
   return info;
 }

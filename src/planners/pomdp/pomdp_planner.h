@@ -16,18 +16,34 @@
 
 namespace porca::planners {
 
-/// Everything POMDP-PORCA and POMDP-Pref-Vel read: the search, the model, the belief.
+/// The adaptive POMDP's prior over how a person it has not yet seen interact moves
+/// (docs/PLANNERS.md). Each in [0, 1], normalised; at least one > 0; a 0 leaves that behaviour
+/// out of the belief and the search (a 1 for porca alone is POMDP-PORCA with the model
+/// likelihood). Trade-off: weight on the non-yielding behaviours makes the planner wait for
+/// people who would have given way (slower in a PORCA crowd); too little leaves it believing
+/// that a walker who does not yield will, until the walker has shown it.
+struct BehaviourPriors {
+  double porca = 0.5;         ///< Yields to the vehicle and to others (PORCA, the paper's model).
+  double social_force = 0.25; ///< Pushed by forces from the vehicle and others (docs/MODELS.md).
+  double oblivious = 0.25;    ///< Ignores the vehicle and the others (Pref-Vel toward its goal).
+};
+
+/// Everything the POMDP planners read: the search, the model, the belief.
 struct PomdpConfig {
   DespotParams despot;
   DrivingPomdpParams pomdp;
   BeliefParams belief;
   std::string motion_model;  ///< The model inside the POMDP (sim/model_spec.h).
+  BehaviourPriors behaviours;  ///< pomdp-adaptive only.
 };
 
-/// `planner`: "pomdp-porca" or "pomdp-pref-vel" (they differ in the default motion model).
+/// `planner`: "pomdp-porca", "pomdp-pref-vel" (they differ in the default motion model) or
+/// "pomdp-adaptive" (no motion_model or belief_likelihood: behaviour priors instead).
 const core::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner);
 const PlannerSpec& pomdp_porca_spec();
 const PlannerSpec& pomdp_pref_vel_spec();
+/// The POMDP whose belief tracks each person's behaviour as well as intention (docs/PLANNERS.md).
+const PlannerSpec& pomdp_adaptive_spec();
 
 class PomdpPlanner final : public sim::Planner {
  public:
@@ -35,6 +51,11 @@ class PomdpPlanner final : public sim::Planner {
   PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
                const DrivingPomdpParams& pomdp, const BeliefParams& belief);
+  /// A belief over behaviours too: `models[b]` moves the people of behaviour b (null:
+  /// oblivious), `priors[b]` is its prior; particles carry sampled behaviours.
+  PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
+               std::vector<std::unique_ptr<models::MotionModel>> models, const std::vector<double>& priors,
+               const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief);
   std::string_view name() const override { return name_; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
   const sim::DecisionStats& last_stats() const override { return stats_; }
@@ -49,7 +70,8 @@ class PomdpPlanner final : public sim::Planner {
  private:
   std::string name_;
   sim::ScenarioPtr scenario_;
-  std::unique_ptr<models::MotionModel> model_;
+  std::vector<std::unique_ptr<models::MotionModel>> models_;  ///< By behaviour (null: oblivious).
+  std::vector<const models::MotionModel*> behaviours_;  ///< Empty: one behaviour, models_[0].
   DespotParams despot_params_;
   DrivingPomdpParams pomdp_params_;
   IntentionBelief belief_;

@@ -1,0 +1,134 @@
+// The adaptive POMDP's parts: a belief over behaviours as well as intentions, and a crowd in which
+// each person moves by their own behaviour.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "models/preferred_velocity.h"
+#include "planners/pomdp/belief.h"
+#include "planners/pomdp/driving_pomdp.h"
+#include "sim/model_spec.h"
+#include "sim/vehicle.h"
+#include "sim_test_util.h"
+
+namespace porca::testing {
+namespace {
+
+using nlohmann::json;
+
+/// A person 4 m ahead of the vehicle walking across its path toward goal 1 (4, 7) while the
+/// vehicle drives at 1 m/s: they would meet, so PORCA makes them give way; an oblivious walker
+/// walks on.
+sim::Scenario crossing_scene() {
+  json j = corridor_json(json::parse(R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})"));
+  j["goals"] = json::parse("[[-3, 0], [4, 7]]");
+  return scenario_from(j);
+}
+
+struct Crossing {
+  sim::Scenario scenario = crossing_scene();
+  sim::Vec2 person{4.0, -3.0};
+  sim::Vec2 velocity{0.0, 0.0};
+  double vehicle_x = 0.0;
+};
+
+/// Observations of the crossing at 3 Hz for `seconds`, the person moved by `model` (null:
+/// Pref-Vel) toward goal 1, reacting to the vehicle as the POMDP's pedestrians do.
+std::vector<sim::Observation> crossing_observations(const models::MotionModel* model, double seconds) {
+  Crossing c;
+  const double dt = c.scenario.simulation.planner_period;
+  models::ModelWorkspace ws;
+  std::vector<sim::Observation> out;
+  for (int k = 0; k * dt <= seconds; ++k) {
+    sim::Observation obs;
+    obs.time = k * dt;
+    obs.vehicle = {{c.vehicle_x, 0.0}, 0.0};
+    obs.speed = 1.0;
+    obs.pedestrians = {{1, c.person, c.velocity, 0.3}};
+    out.push_back(obs);
+    models::Agent a;
+    a.position = c.person;
+    a.velocity = c.velocity;
+    a.radius = 0.3;
+    a.pref_velocity = models::preferred_velocity_toward(c.person, c.scenario.goals[1], 1.2, dt);
+    sim::Vec2 v = models::preferred_velocity_within_max(a);
+    if (model != nullptr) {
+      const models::VehicleAgent va = sim::vehicle_agent(c.scenario.vehicle, obs.vehicle, 1.0);
+      std::vector<models::Agent> agents = {a};
+      std::vector<models::AgentUpdate> updates(1);
+      model->compute(models::CrowdView{agents, nullptr, {&va, 1}}, dt, updates, ws);
+      v = updates[0].velocity;
+    }
+    c.velocity = v;
+    c.person += v * dt;
+    c.vehicle_x += dt;
+  }
+  return out;
+}
+
+TEST(BehaviourBelief, HowAPersonMovesNearTheVehicleTellsWhichBehaviourTheyHave) {
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  for (const bool truth_porca : {true, false}) {
+    planners::IntentionBelief belief(c.scenario, {{porca.get(), 0.5}, {nullptr, 0.5}}, {});
+    ASSERT_EQ(belief.behaviour_count(), 2);
+    EXPECT_DOUBLE_EQ(belief.behaviours(1)[0], 0.5);  // unknown: the prior
+    for (const auto& obs : crossing_observations(truth_porca ? porca.get() : nullptr, 4.0)) belief.update(obs);
+    const auto b = belief.behaviours(1);
+    EXPECT_GT(b[truth_porca ? 0 : 1], 0.9) << (truth_porca ? "porca" : "oblivious") << " " << b[0] << " " << b[1];
+    // The marginals are the joint's, and the joint is a distribution.
+    const auto joint = belief.joint(1);
+    ASSERT_EQ(joint.size(), 2u * static_cast<std::size_t>(belief.intentions()));
+    double total = 0.0;
+    for (const double p : joint) total += p;
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_GT(belief.distribution(1)[1], 0.5);  // walking to goal 1 either way
+  }
+}
+
+TEST(BehaviourBelief, PriorsAreNormalisedAndMustBePositive) {
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  const planners::IntentionBelief belief(c.scenario, {{porca.get(), 3.0}, {nullptr, 1.0}}, {});
+  EXPECT_DOUBLE_EQ(belief.behaviours(42)[0], 0.75);
+  EXPECT_THROW(planners::IntentionBelief(c.scenario, {{porca.get(), 0.0}}, {}), InputError);
+  EXPECT_THROW(planners::IntentionBelief(c.scenario, std::vector<planners::Behaviour>{}, {}), InputError);
+}
+
+TEST(MixedCrowd, EachPersonMovesByTheirOwnBehaviour) {
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  const auto pref = sim::make_model("pref-vel", c.scenario.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  planners::DrivingPomdpParams params;
+  params.pedestrian_noise = 0.0;
+  const planners::DrivingPomdp mixed(c.scenario, {porca.get(), nullptr}, path, params);
+  const planners::DrivingPomdp all_porca(c.scenario, *porca, path, params);
+  const planners::DrivingPomdp all_pref(c.scenario, *pref, path, params);
+  planners::DrivingPomdp::State st;
+  st.arc = 3.0;
+  st.speed = 1.0;
+  // Four people close to the vehicle and to each other, so that PORCA's answer differs from
+  // Pref-Vel's; behaviours alternate.
+  st.pedestrians = {{{5.2, 0.8}, {0.0, -1.0}, 1.0, 0.3, 1, 0}, {{5.6, -0.7}, {0.0, 1.0}, 1.0, 0.3, 1, 1},
+                    {{4.4, 1.1}, {0.5, -0.8}, 1.0, 0.3, 0, 0}, {{6.2, 0.2}, {-0.9, 0.0}, 1.0, 0.3, 0, 1}};
+  planners::DrivingPomdp::Scratch scratch;
+  auto a = st, b = st, m = st;
+  all_porca.step(a, 5, 1, scratch);
+  all_pref.step(b, 5, 1, scratch);
+  mixed.step(m, 5, 1, scratch);
+  bool porca_differs = false;
+  for (std::size_t i = 0; i < st.pedestrians.size(); ++i) {
+    const auto& want = st.pedestrians[i].behaviour == 0 ? a.pedestrians[i] : b.pedestrians[i];
+    EXPECT_EQ(m.pedestrians[i].position, want.position) << i;
+    EXPECT_EQ(m.pedestrians[i].velocity, want.velocity) << i;
+    porca_differs = porca_differs || a.pedestrians[i].velocity != b.pedestrians[i].velocity;
+  }
+  EXPECT_TRUE(porca_differs);  // the scene tells the behaviours apart
+  EXPECT_EQ(m.arc, a.arc);
+}
+
+}  // namespace
+}  // namespace porca::testing
