@@ -17,7 +17,7 @@ void add_belief_commands(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto force = std::make_shared<bool>(false);
   CLI::App* b = app.add_subcommand(
-      "belief-eval", "Probability the intention belief gives the true goals after 1, 2, 4 s (both likelihoods)");
+      "belief-eval", "Probability the intention belief gives the true goals after 1, 2, 4 s (both likelihoods), and the adaptive belief the true behaviour");
   b->add_option("--scenario", c->scenario, "Scenario name or file")->required();
   b->add_option("--trials", c->trials, "Trials (default 300)");
   b->add_option("--seed", c->seed, "Base seed (default 1)");
@@ -25,6 +25,7 @@ void add_belief_commands(CLI::App& app) {
   b->add_option("--model", c->model, "The planner's motion model for the model likelihood (default porca)");
   b->add_option("--sigma", c->sigma, "Likelihood spread, m/s (default 0.5)");
   b->add_option("--threads", c->threads, "Threads across trials (default: every core)");
+  b->add_option("--set", c->set, "Scenario field FIELD=VALUE, as porca bench --set (e.g. crowd.model=social-force)");
   b->add_option("--out", *out, "Also write the JSON here");
   b->add_flag("--force", *force, "Overwrite --out if it exists");
   b->callback([c, out, force] {

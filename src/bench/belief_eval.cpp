@@ -4,17 +4,22 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 
 #include "core/stats.h"
 #include "planners/const_speed.h"
 #include "planners/registry.h"
 #include "planners/pomdp/belief.h"
+#include "planners/pomdp/pomdp_planner.h"
 #include "planners/trial_setup.h"
 #include "core/input_error.h"
 #include "core/rng.h"
+#include "sim/scenario_settings.h"
 #include "sim/trial.h"
 #include "sim/world.h"
 
@@ -35,40 +40,121 @@ struct Samples {
   long long top1 = 0;
 };
 
+/// The adaptive POMDP's behaviours, in its order (planners/pomdp/pomdp_planner.cpp).
+constexpr const char* kBehaviours[] = {"porca", "social-force", "oblivious"};
+constexpr std::size_t kBehaviourCount = std::size(kBehaviours);
+/// m: a person who came this close to the vehicle's centre has met it.
+constexpr double kMetVehicle = 3.0;
+
+/// The world's crowd model as one of kBehaviours, or -1 when it is none of them.
+int behaviour_of(const std::string& model) {
+  if (model == "porca") return 0;
+  if (model == "social-force") return 1;
+  if (model == "pref-vel" || model == "const-vel") return 2;
+  return -1;
+}
+
+/// Per horizon: the probability of each person's true behaviour, and how many were classified
+/// as each behaviour.
+struct BehaviourSamples {
+  std::vector<double> p_true;
+  std::array<long long, kBehaviourCount> classified{};
+  long long people = 0;
+};
+
+/// A person's record over a trial: when first seen, when (if ever) the belief first gave their
+/// true behaviour P > 0.9, and whether they met the vehicle.
+struct PersonRecord {
+  double seen = 0.0;
+  double reached = -1.0;
+  bool met = false;
+  bool has_truth = false;
+};
+
+struct TrialSamples {
+  std::vector<Samples> intentions;            ///< [likelihood][horizon].
+  std::vector<BehaviourSamples> behaviours;   ///< [horizon].
+  std::map<int, PersonRecord> people;
+};
+
 /// Const-Speed with the belief trackers riding along, scored against the ground truth that the
 /// trial's on_step hook hands it (planners never see it).
 class Observer final : public sim::Planner {
  public:
-  Observer(const sim::Scenario& s, const models::MotionModel& model, const BeliefEvalConfig& c)
-      : drive_(s.vehicle.default_speed), horizons_(c.horizons), stop_(static_cast<int>(s.goals.size())) {
+  Observer(const sim::Scenario& s, const models::MotionModel& model,
+           const std::vector<std::unique_ptr<models::MotionModel>>& behaviour_models, const BeliefEvalConfig& c)
+      : drive_(s.vehicle.default_speed), horizons_(c.horizons), stop_(static_cast<int>(s.goals.size())),
+        world_behaviour_(behaviour_of(s.crowd.model)) {
     for (const auto l : kLikelihoods) {
       planners::BeliefParams p;
       p.sigma = c.sigma;
       p.likelihood = l;
       beliefs_.emplace_back(s, model, p);
     }
-    samples_.resize(beliefs_.size() * horizons_.size());
+    planners::BeliefParams p;
+    p.sigma = c.sigma;
+    const planners::BehaviourPriors prior;
+    const double priors[] = {prior.porca, prior.social_force, prior.oblivious};
+    std::vector<planners::Behaviour> behaviours;
+    for (std::size_t b = 0; b < kBehaviourCount; ++b) behaviours.push_back({behaviour_models[b].get(), priors[b]});
+    behaviour_belief_.emplace(s, std::move(behaviours), p);
+    out_.intentions.resize(beliefs_.size() * horizons_.size());
+    out_.behaviours.resize(horizons_.size());
   }
   std::string_view name() const override { return "belief-observer"; }
 
   void see_truth(const sim::World& w) {
     truth_.clear();
-    for (const auto& p : w.pedestrians()) truth_[p.id] = p.intention == sim::kStopIntention ? stop_ : p.intention;
+    replayed_.clear();
+    for (const auto& p : w.pedestrians()) {
+      truth_[p.id] = p.intention == sim::kStopIntention ? stop_ : p.intention;
+      if (p.track != nullptr) replayed_.insert(p.id);
+    }
     if (initial_.empty()) initial_ = truth_;
   }
 
   sim::Command decide(const sim::Observation& obs, Rng& rng) override {
     for (auto& b : beliefs_) b.update(obs);
+    behaviour_belief_->update(obs);
+    follow_people(obs);
     for (std::size_t h = 0; h < horizons_.size(); ++h) {
       if (std::fabs(obs.time - horizons_[h]) > 1e-6) continue;
-      for (std::size_t b = 0; b < beliefs_.size(); ++b) score(beliefs_[b], obs, samples_[b * horizons_.size() + h]);
+      for (std::size_t b = 0; b < beliefs_.size(); ++b) score(beliefs_[b], obs, out_.intentions[b * horizons_.size() + h]);
+      score_behaviours(obs, out_.behaviours[h]);
     }
     return drive_.decide(obs, rng);
   }
 
-  const std::vector<Samples>& samples() const { return samples_; }
+  const TrialSamples& samples() const { return out_; }
 
  private:
+  /// The true behaviour of pedestrian `id`, or -1 (replayed, or a model that is none of them).
+  int true_behaviour(int id) const { return replayed_.count(id) ? -1 : world_behaviour_; }
+
+  void follow_people(const sim::Observation& obs) {
+    for (const auto& ped : obs.pedestrians) {
+      auto [it, fresh] = out_.people.try_emplace(ped.id);
+      PersonRecord& r = it->second;
+      if (fresh) r.seen = obs.time;
+      r.met = r.met || (ped.position - obs.vehicle.position).norm() <= kMetVehicle;
+      const int truth = true_behaviour(ped.id);
+      r.has_truth = truth >= 0;
+      if (truth >= 0 && r.reached < 0 && behaviour_belief_->behaviours(ped.id)[static_cast<std::size_t>(truth)] > 0.9) {
+        r.reached = obs.time;
+      }
+    }
+  }
+
+  void score_behaviours(const sim::Observation& obs, BehaviourSamples& out) const {
+    for (const auto& ped : obs.pedestrians) {
+      const auto b = behaviour_belief_->behaviours(ped.id);
+      ++out.classified[static_cast<std::size_t>(std::max_element(b.begin(), b.end()) - b.begin())];
+      ++out.people;
+      const int truth = true_behaviour(ped.id);
+      if (truth >= 0) out.p_true.push_back(b[static_cast<std::size_t>(truth)]);
+    }
+  }
+
   void score(const planners::IntentionBelief& belief, const sim::Observation& obs, Samples& out) const {
     for (std::size_t i = 0; i < obs.pedestrians.size(); ++i) {
       const int id = obs.pedestrians[i].id;
@@ -84,10 +170,69 @@ class Observer final : public sim::Planner {
   planners::ConstSpeed drive_;
   std::vector<double> horizons_;
   int stop_;
+  int world_behaviour_;
   std::vector<planners::IntentionBelief> beliefs_;
+  std::optional<planners::IntentionBelief> behaviour_belief_;
   std::map<int, int> truth_, initial_;  ///< Pedestrian id -> intention (stop = goals.size()).
-  std::vector<Samples> samples_;      ///< [likelihood][horizon].
+  std::set<int> replayed_;
+  TrialSamples out_;
 };
+
+nlohmann::json rate_json(long long k, long long n) {
+  return {{"value", n ? nlohmann::json(static_cast<double>(k) / static_cast<double>(n)) : nlohmann::json(nullptr)},
+          {"ci95", core::wilson_interval(k, n)}, {"count", k}, {"of", n}};
+}
+
+nlohmann::json mean_json(const std::vector<double>& xs) {
+  const core::MeanInterval m = core::mean_interval(xs);
+  return {{"value", m.n ? nlohmann::json(m.mean) : nlohmann::json(nullptr)}, {"ci95", m.ci95}, {"n", m.n}};
+}
+
+/// How many of the people with a known behaviour (those meeting `filter`) reached P > 0.9 on it,
+/// and after how many seconds of being seen.
+nlohmann::json reach_json(const std::vector<TrialSamples>& trials, bool met_only) {
+  long long people = 0, reached = 0;
+  std::vector<double> seconds;
+  for (const auto& t : trials) {
+    for (const auto& [id, r] : t.people) {
+      if (!r.has_truth || (met_only && !r.met)) continue;
+      ++people;
+      if (r.reached >= 0) {
+        ++reached;
+        seconds.push_back(r.reached - r.seen);
+      }
+    }
+  }
+  std::vector<double> sorted = seconds;
+  std::sort(sorted.begin(), sorted.end());
+  const nlohmann::json median = sorted.empty() ? nlohmann::json(nullptr) : nlohmann::json(sorted[sorted.size() / 2]);
+  return {{"reached", rate_json(reached, people)}, {"seconds", mean_json(seconds)}, {"seconds_median", median}};
+}
+
+nlohmann::json behaviours_json(const sim::Scenario& scenario, const std::vector<TrialSamples>& trials,
+                               const std::vector<double>& horizons) {
+  const int truth = behaviour_of(scenario.crowd.model);
+  const planners::BehaviourPriors prior;
+  nlohmann::json out = {{"truth", truth >= 0 ? nlohmann::json(kBehaviours[truth]) : nlohmann::json(nullptr)},
+                        {"world_model", scenario.crowd.model},
+                        {"prior", {{"porca", prior.porca}, {"social-force", prior.social_force}, {"oblivious", prior.oblivious}}},
+                        {"horizons", nlohmann::json::array()}};
+  for (std::size_t h = 0; h < horizons.size(); ++h) {
+    BehaviourSamples all;
+    for (const auto& t : trials) {  // trial order: the same at any thread count
+      const auto& s = t.behaviours[h];
+      all.p_true.insert(all.p_true.end(), s.p_true.begin(), s.p_true.end());
+      for (std::size_t b = 0; b < kBehaviourCount; ++b) all.classified[b] += s.classified[b];
+      all.people += s.people;
+    }
+    nlohmann::json classified;
+    for (std::size_t b = 0; b < kBehaviourCount; ++b) classified[kBehaviours[b]] = rate_json(all.classified[b], all.people);
+    out["horizons"].push_back({{"t", horizons[h]}, {"p_true", mean_json(all.p_true)}, {"classified", classified}});
+  }
+  out["reach_p90"] = {{"everyone", reach_json(trials, false)}, {"met_vehicle", reach_json(trials, true)},
+                      {"met_within_m", kMetVehicle}};
+  return out;
+}
 
 }  // namespace
 
@@ -107,16 +252,22 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   if (c.threads < 0 || c.threads > 1024) {
     throw InputError("--threads " + std::to_string(c.threads) + ": expected an integer in [0, 1024]");
   }
-  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
+  std::vector<sim::ScenarioSetting> settings;
+  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
+  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario), settings);
   const sim::Scenario& scenario = *compiled;
   const auto model = sim::make_model(c.model, scenario.crowd.params, "--model");
+  std::vector<std::unique_ptr<models::MotionModel>> behaviour_models;
+  behaviour_models.push_back(sim::make_model("porca", scenario.crowd.params, scenario.file, "/crowd/params"));
+  behaviour_models.push_back(sim::make_model("social-force", scenario.crowd.params, scenario.file, "/crowd/params"));
+  behaviour_models.push_back(nullptr);  // oblivious
   const planners::ScenarioContext context(compiled);
 
-  std::vector<std::vector<Samples>> per_trial(static_cast<std::size_t>(c.trials));
+  std::vector<TrialSamples> per_trial(static_cast<std::size_t>(c.trials));
   const int threads = c.threads > 0 ? c.threads : omp_get_max_threads();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (long long t = 0; t < c.trials; ++t) {
-    Observer observer(scenario, *model, c);
+    Observer observer(scenario, *model, behaviour_models, c);
     sim::TrialOptions options;
     options.on_step = [&observer](const sim::World& w) { observer.see_truth(w); };
     const std::uint64_t seed = trial_seed(c.seed, scenario.name, static_cast<std::uint64_t>(t));
@@ -138,7 +289,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
     for (std::size_t h = 0; h < nh; ++h) {
       Samples all;
       for (const auto& trial : per_trial) {  // trial order: the same at any thread count
-        const Samples& s = trial[b * nh + h];
+        const Samples& s = trial.intentions[b * nh + h];
         all.p_true.insert(all.p_true.end(), s.p_true.begin(), s.p_true.end());
         all.top1 += s.top1;
       }
@@ -153,6 +304,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
     }
     out["likelihoods"].push_back(row);
   }
+  out["behaviours"] = behaviours_json(scenario, per_trial, c.horizons);
   return out;
 }
 

@@ -21,11 +21,19 @@ struct BeliefEvalConfig {
   std::string model = "porca";               ///< The planner's motion model (for "model").
   double sigma = 0.5;                        ///< m/s: the likelihood's spread.
   int threads = 0;                           ///< 0: every core.
+  std::vector<std::string> set;              ///< Scenario fields FIELD=VALUE, as `porca bench --set`.
 };
 
 /// {"scenario", "trials", "model", "likelihoods": [{"likelihood", "horizons": [{"t", "p_true":
-/// {value, ci95, n}, "top1": {value, ci95, count, of}}]}]}. Pedestrians count at a horizon when
-/// their intention then is still the one they started with. Throws InputError for bad input.
+/// {value, ci95, n}, "top1": {value, ci95, count, of}}]}], "behaviours": {...}}. Pedestrians count
+/// at a horizon when their intention then is still the one they started with.
+/// "behaviours": the adaptive POMDP's belief (pomdp-adaptive's behaviours and default priors)
+/// riding along: "truth" (the world's crowd model as a behaviour: porca, social-force, oblivious
+/// for pref-vel and const-vel; null for other models and for replayed people, who are only
+/// classified), per horizon the mean probability of the true behaviour and the share of people
+/// classified as each (the most probable behaviour), and "reach_p90": how many of the people
+/// seen reach P(true behaviour) > 0.9 and after how many seconds of being seen, for everybody
+/// and for those who came within 3 m of the vehicle. Throws InputError for bad input.
 nlohmann::json evaluate_belief(const BeliefEvalConfig& config);
 
 }  // namespace porca::bench

@@ -1,0 +1,52 @@
+// porca belief-eval: the intention beliefs' scores and the adaptive belief's behaviour inference.
+#include <gtest/gtest.h>
+
+#include "bench/belief_eval.h"
+#include "core/input_error.h"
+
+namespace porca::testing {
+namespace {
+
+bench::BeliefEvalConfig belief_run(const std::string& crowd_model) {
+  bench::BeliefEvalConfig c;
+  c.scenario = "scenarios/oncoming_crowd.json";  // tests run in the source tree
+  c.trials = 3;
+  c.threads = 2;
+  c.horizons = {1, 4};
+  c.set = {"crowd.model=" + crowd_model, "simulation.time_limit=12"};
+  return c;
+}
+
+TEST(BeliefEval, TheBehaviourOfTheWorldsCrowdIsTheTruthTheAdaptiveBeliefIsScoredOn) {
+  for (const auto& [model, truth] : {std::pair{"porca", "porca"}, {"social-force", "social-force"}, {"pref-vel", "oblivious"}}) {
+    const auto r = bench::evaluate_belief(belief_run(model));
+    const auto& b = r.at("behaviours");
+    EXPECT_EQ(b.at("truth"), truth);
+    ASSERT_EQ(b.at("horizons").size(), 2u);
+    for (const auto& h : b.at("horizons")) {
+      double share = 0.0;
+      for (const char* k : {"porca", "social-force", "oblivious"}) share += h.at("classified").at(k).at("value").get<double>();
+      EXPECT_NEAR(share, 1.0, 1e-12);  // everyone is classified as exactly one behaviour
+      const double p = h.at("p_true").at("value").get<double>();
+      EXPECT_GT(p, 0.0);
+      EXPECT_LT(p, 1.0);
+    }
+    const auto& everyone = b.at("reach_p90").at("everyone").at("reached");
+    const auto& met = b.at("reach_p90").at("met_vehicle").at("reached");
+    EXPECT_GT(everyone.at("of").get<long long>(), 0);
+    EXPECT_LE(met.at("of").get<long long>(), everyone.at("of").get<long long>());
+  }
+  // A crowd model that is none of the behaviours has no truth: people are only classified.
+  const auto orca = bench::evaluate_belief(belief_run("orca"));
+  EXPECT_TRUE(orca.at("behaviours").at("truth").is_null());
+  EXPECT_EQ(orca.at("behaviours").at("reach_p90").at("everyone").at("reached").at("of"), 0);
+}
+
+TEST(BeliefEval, ABadSettingIsAnInputError) {
+  auto c = belief_run("porca");
+  c.set = {"crowd.model=walking"};
+  EXPECT_THROW(bench::evaluate_belief(c), InputError);
+}
+
+}  // namespace
+}  // namespace porca::testing
