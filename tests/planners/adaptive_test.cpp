@@ -88,6 +88,23 @@ TEST(BehaviourBelief, HowAPersonMovesNearTheVehicleTellsWhichBehaviourTheyHave) 
   }
 }
 
+TEST(BehaviourBelief, WithoutEvidenceTheBehavioursStayAtThePrior) {
+  // Someone standing far from the vehicle moves the same under every behaviour: however long
+  // they stand, the mix that keeps hypotheses alive pulls toward the prior, not toward uniform.
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  planners::IntentionBelief belief(c.scenario, {{porca.get(), 0.7}, {nullptr, 0.3}}, {});
+  sim::Observation obs;
+  for (int k = 0; k < 300; ++k) {
+    obs.time = k / 3.0;
+    obs.vehicle = {{0.0, 0.0}, 0.0};
+    obs.pedestrians = {{1, {12.0, 6.0}, {0.0, 0.0}, 0.3}};
+    belief.update(obs);
+  }
+  EXPECT_NEAR(belief.behaviours(1)[0], 0.7, 1e-9);
+  EXPECT_GT(belief.distribution(1)[static_cast<std::size_t>(belief.stop_index())], 0.9);
+}
+
 TEST(BehaviourBelief, PriorsAreNormalisedAndMustBePositive) {
   const Crossing c;
   const auto porca = sim::make_model("porca", c.scenario.crowd.params);

@@ -127,9 +127,14 @@ void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int prev
     t.p[h] *= like;
     total += t.p[h];
   }
+  // The mix keeps every hypothesis alive: toward uniform intentions, and, with several behaviours,
+  // toward the behaviours' prior, so that evidence for none (people standing beside a vehicle that
+  // stands move the same under every behaviour) leaves the belief where the prior put it.
+  const std::vector<double> start = behaviours_.size() > 1 ? initial() : std::vector<double>{};
   for (std::size_t h = 0; h < m; ++h) {
     const double normalised = total > 0 ? t.p[h] / total : 1.0 / static_cast<double>(m);
-    t.p[h] = (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m);
+    t.p[h] = start.empty() ? (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m)
+                           : (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix * start[h];
   }
 }
 

@@ -19,7 +19,8 @@
 // With several behaviours (the adaptive POMDP), the belief is over pairs (behaviour, intention):
 // each behaviour predicts with its own model (a null one: Pref-Vel, the oblivious walker), the
 // same Gaussian weighs every pair, and a new pedestrian starts from the behaviours' prior times a
-// uniform intention. distribution() is then the intention's marginal, behaviours() the other.
+// uniform intention, and the uniform mix pulls toward that start rather than toward uniform.
+// distribution() is then the intention's marginal, behaviours() the other.
 #pragma once
 
 #include <unordered_map>
