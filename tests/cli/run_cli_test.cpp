@@ -220,7 +220,7 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   TempDir dir;
   const std::string base = "run --scenario " + kScenarios + "oncoming_crowd.json --seed 3 --set simulation.time_limit=8 ";
   ASSERT_EQ(run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_social_force=0 "
-                             "--param pomdp-adaptive.prior_oblivious=0 --trace " + dir.file("a.json")).status, 0);
+                             "--param pomdp-adaptive.prior_oblivious=0 --param pomdp-adaptive.safety_brake=false --trace " + dir.file("a.json")).status, 0);
   ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model --trace " +
                       dir.file("p.json")).status, 0);
   auto a = nlohmann::json::parse(read_text(dir.file("a.json")));
@@ -244,6 +244,23 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   ASSERT_EQ(r.status, 0) << r.err;
   const auto stats = nlohmann::json::parse(r.out)["planner_stats"];
   for (const char* k : {"p_porca", "p_social_force", "p_oblivious"}) EXPECT_TRUE(stats.contains(k)) << stats.dump();
+  // The safety brake: every override is a DECELERATE, and the statistic counts them.
+  const auto braked = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --seed 1 --planner pomdp-adaptive "
+                                "--trace " + dir.file("s.json"));
+  ASSERT_EQ(braked.status, 0) << braked.err;
+  const auto trace = nlohmann::json::parse(read_text(dir.file("s.json")));
+  int overrides = 0, decisions = 0;
+  for (const auto& step : trace["steps"]) {
+    if (!step.contains("decision")) continue;
+    ++decisions;
+    if (step["decision"].value("safety_override", false)) {
+      ++overrides;
+      EXPECT_EQ(step["vehicle"]["action"], "DECELERATE");
+    }
+  }
+  EXPECT_GT(overrides, 0);
+  const auto result = nlohmann::json::parse(braked.out);
+  EXPECT_NEAR(result["planner_stats"]["safety_overrides"].get<double>() * result["decisions"].get<double>(), overrides, 1e-6);
   const auto bad = run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_porca=0 "
                                     "--param pomdp-adaptive.prior_social_force=0 --param pomdp-adaptive.prior_oblivious=0");
   EXPECT_EQ(bad.status, 2);

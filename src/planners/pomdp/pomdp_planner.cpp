@@ -4,6 +4,7 @@
 
 #include "sim/model_spec.h"
 #include "core/input_error.h"
+#include "core/rng.h"
 
 namespace porca::planners {
 
@@ -123,6 +124,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                              "prior weight of a person pushed by social forces"));
   fields.push_back(F::number("prior_oblivious", "", in(0.0, 1.0), [](auto& c) -> auto& { return c.behaviours.oblivious; },
                              "prior weight of a person who ignores the vehicle and the others (Pref-Vel)"));
+  fields.push_back(F::flag("safety_brake", &PomdpConfig::safety_brake,
+                           "replace an action under which a sampled behaviour collides within one period by DECELERATE "
+                           "when that collides less (counted as safety_overrides)"));
   return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), std::move(fields));
 }
 
@@ -171,7 +175,7 @@ const PlannerSpec& pomdp_adaptive_spec() {
         add(c.behaviours.social_force, "social-force");
         add(c.behaviours.oblivious, nullptr);
         return std::make_unique<PomdpPlanner>("pomdp-adaptive", context.shared_scenario(), std::move(models), priors,
-                                              c.despot, c.pomdp, c.belief);
+                                              c.despot, c.pomdp, c.belief, c.safety_brake);
       },
       [](const PomdpConfig& c, const std::string& planner) {
         if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
@@ -227,9 +231,11 @@ PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
 
 PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            std::vector<std::unique_ptr<models::MotionModel>> models, const std::vector<double>& priors,
-                           const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief)
+                           const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief,
+                           bool safety_brake)
     : name_(std::move(name)), scenario_(scenario), models_(std::move(models)),
-      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, behaviours_of(models_, priors), belief) {
+      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, behaviours_of(models_, priors), belief),
+      safety_brake_(safety_brake) {
   for (const auto& m : models_) behaviours_.push_back(m.get());
 }
 
@@ -287,7 +293,16 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
     despot_.emplace(pomdp, despot_params_);
   }
   DespotStats ds;
-  const int a = despot_->search(particles_, rng.next(), &ds);
+  int a = despot_->search(particles_, rng.next(), &ds);
+  safety_override_ = false;
+  if (safety_brake_ && a != 2) {
+    const std::uint64_t stream = rng.next();
+    const int hits = collisions_within_a_period(pomdp, a, stream);
+    if (hits > 0 && collisions_within_a_period(pomdp, 2, stream) < hits) {
+      a = 2;
+      safety_override_ = true;
+    }
+  }
   root_actions_ = despot_->root_actions();
   stats_.values = {{"trials", static_cast<double>(ds.trials)},
                    {"nodes", static_cast<double>(ds.nodes)},
@@ -296,6 +311,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
                    {"depth", static_cast<double>(ds.max_depth)},
                    {"lower", ds.lower},
                    {"upper", ds.upper}};
+  if (safety_brake_) stats_.values.push_back({"safety_overrides", safety_override_ ? 1.0 : 0.0});
   if (!behaviours_.empty()) {
     // How much of the crowd near the vehicle the belief takes for each behaviour (mean marginal).
     std::vector<double> mean(behaviours_.size(), 0.0);
@@ -313,8 +329,20 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   return c;
 }
 
+int PomdpPlanner::collisions_within_a_period(const DrivingPomdp& pomdp, int action, std::uint64_t stream) const {
+  DrivingPomdp::Scratch scratch;
+  int hits = 0;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    DrivingPomdp::State s = particles_[k];
+    const StepOutcome out = pomdp.step(s, derive_seed(stream, k), action, scratch);
+    hits += out.terminal && out.reward < 0.0;  // a collision (the goal's reward is 0)
+  }
+  return hits;
+}
+
 nlohmann::json PomdpPlanner::decision_info() const {
   nlohmann::json info;
+  if (safety_override_) info["safety_override"] = true;
   info["bounds"] = nlohmann::json::array();
   for (const auto& b : root_actions_) info["bounds"].push_back({b.action, b.lower, b.upper});
   info["beliefs"] = nlohmann::json::array();

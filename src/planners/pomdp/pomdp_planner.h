@@ -35,6 +35,10 @@ struct PomdpConfig {
   BeliefParams belief;
   std::string motion_model;  ///< The model inside the POMDP (sim/model_spec.h).
   BehaviourPriors behaviours;  ///< pomdp-adaptive only.
+  /// pomdp-adaptive only: after the search, an action under which some particle (some sampled
+  /// behaviour) collides within the next period is replaced by DECELERATE when that collides in
+  /// fewer particles. Counted (`safety_overrides`) and traced (`safety_override`).
+  bool safety_brake = true;
 };
 
 /// `planner`: "pomdp-porca", "pomdp-pref-vel" (they differ in the default motion model) or
@@ -55,7 +59,8 @@ class PomdpPlanner final : public sim::Planner {
   /// oblivious), `priors[b]` is its prior; particles carry sampled behaviours.
   PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                std::vector<std::unique_ptr<models::MotionModel>> models, const std::vector<double>& priors,
-               const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief);
+               const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief,
+               bool safety_brake = false);
   std::string_view name() const override { return name_; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
   const sim::DecisionStats& last_stats() const override { return stats_; }
@@ -79,6 +84,11 @@ class PomdpPlanner final : public sim::Planner {
   std::vector<DrivingPomdp::State> particles_;
   std::vector<Despot<DrivingPomdp>::ActionBounds> root_actions_;
   std::vector<int> nearest_ids_;  ///< The last decision's pedestrians, nearest first.
+  bool safety_brake_ = false;
+  bool safety_override_ = false;  ///< The last decision's action was the safety brake's.
+  /// How many particles collide within one period under `action` (each particle's own stream
+  /// derive_seed(stream, k), the same for every action).
+  int collisions_within_a_period(const DrivingPomdp& pomdp, int action, std::uint64_t stream) const;
   /// One search object for all decisions, so that its memory outlives each (it is pointed at
   /// each decision's DrivingPomdp; a search depends on nothing of the one before).
   std::optional<Despot<DrivingPomdp>> despot_;
