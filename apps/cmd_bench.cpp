@@ -73,7 +73,8 @@ void add_bench_commands(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   CLI::App* b = app.add_subcommand("bench", "Run scenarios x planners x trials; write Table II (the paper's full run by default)");
   b->add_option("--scenarios", *scen, "Comma-separated scenario names or files, or all (default)");
-  b->add_option("--planners", *plan, "Comma-separated planner names, or all (default)");
+  b->add_option("--planners", *plan,
+                "Comma-separated planner names, or paper (the paper's five, the default), or all (every planner)");
   b->add_option("--trials", c->trials, "Trials per scenario and planner (default 300)");
   b->add_option("--threads", c->threads, "OpenMP threads across trials (default: every core)");
   b->add_option("--seed", c->seed, "Base seed (default 1)");
@@ -119,7 +120,7 @@ void add_bench_commands(CLI::App& app) {
       "sweep", "Run a grid of planner parameters and scenario fields; one summary row per combination and planner");
   sw->add_option("--scenario", s->scenario, "Scenario name or file")->required();
   sw->add_option("--planner", *one, "Planner name");
-  sw->add_option("--planners", *many, "Comma-separated planner names, or all");
+  sw->add_option("--planners", *many, "Comma-separated planner names, or paper (the paper's five), or all");
   sw->add_option("--param", s->param_axes, "NAME=V1,V2,... (PLANNER.NAME; repeatable; the Cartesian product is run)");
   sw->add_option("--set", s->set_axes, "Scenario field FIELD=V1,V2,... (e.g. crowd.generators.0.count=10,20,30,40)");
   sw->add_option("--fixed", s->fixed, "A fixed parameter PLANNER.NAME=VALUE (repeatable)");
@@ -134,8 +135,10 @@ void add_bench_commands(CLI::App& app) {
     if (!one->empty()) cfg.planners.push_back(*one);
     if (!many->empty()) {
       for (const auto& p : split_list(*many, "--planners")) {
-        if (p == "all") {
-          for (const auto& k : planners::planner_names()) cfg.planners.push_back(k);
+        if (p == "all" || p == "paper") {
+          for (const auto& k : p == "all" ? planners::planner_names() : planners::paper_planner_names()) {
+            cfg.planners.push_back(k);
+          }
         } else {
           cfg.planners.push_back(p);
         }

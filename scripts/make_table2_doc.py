@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes docs/TABLE2.md from results/table2/: summary.json, manifest.json, trials.jsonl,
-contact_check.json (scripts/verify_contacts.py) and previous_summary.json (the table before the
-measurement was fixed). Every number and every "holds" in the page comes from those files; the
+contact_check.json (scripts/verify_contacts.py) and previous_summary.json (the committed table
+this one replaced). Every number and every "holds" in the page comes from those files; the
 prose in scripts/table2_notes.md is the part a person wrote, after reading them."""
 import json
 import os
@@ -12,8 +12,8 @@ D = sys.argv[1] if len(sys.argv) > 1 else "results/table2"
 S = json.load(open(f"{D}/summary.json"))
 M = json.load(open(f"{D}/manifest.json"))
 P = json.load(open(f"{D}/previous_summary.json")) if os.path.exists(f"{D}/previous_summary.json") else None
-# The table this one replaced when the search budget changed (K = 30 / 50 -> the paper's K = 100).
-B = json.load(open(f"{D}/budget_previous_summary.json")) if os.path.exists(f"{D}/budget_previous_summary.json") else None
+PM = f"{D}/previous_manifest.json"
+P_VERSION = json.load(open(PM)).get("version", "unknown") if os.path.exists(PM) else "unknown"
 C = json.load(open(f"{D}/contact_check.json")) if os.path.exists(f"{D}/contact_check.json") else None
 T = [json.loads(line) for line in open(f"{D}/trials.jsonl")]
 rows = {(r["scenario"], r["planner"]): r for r in S["rows"]}
@@ -134,7 +134,9 @@ def budget():
     params = M["config"].get("params", {})
     get = lambda k, default: params.get(f"pomdp-porca.{k}", default)
     if not params:
-        return "at the defaults of its version (docs/PLANNERS.md)"
+        return ("at the defaults of its version (docs/PLANNERS.md: K = 100 scenarios, 100 DESPOT trials per "
+                "decision, every pedestrian by the planner's model in the tree and the rollouts, the collision "
+                "penalty at any speed)")
     same = all(params.get(k.replace("pomdp-porca.", "pomdp-pref-vel.")) == x
                for k, x in params.items() if k.startswith("pomdp-porca."))
     model_range = get('rollout_model_range', '?')
@@ -152,21 +154,8 @@ def command():
 
 
 FILES = ", ".join(f"`{n}`" for n in ["summary.json", "summary.csv", "trials.jsonl", "manifest.json", "plots/",
-                                    "contact_check.json", "previous_summary.json", "budget_previous_summary.json"]
+                                    "contact_check.json", "previous_summary.json", "previous_manifest.json"]
                   if os.path.exists(f"{D}/{n.rstrip('/')}"))
-BUDGET_SECTION = "" if B is None else f"""
-## The search budget: this table against the one before it
-
-The table before this one (`budget_previous_summary.json`, the same code but for the search) ran
-the POMDP planners at K = 30 scenarios and 50 DESPOT trials per decision with exact 6-step
-rollouts. Reactive and Dynamic-Hybrid-A* do not search, so their rows must not move; Const-Speed
-drives at POMDP-PORCA's mean speed, so its row follows that.
-
-{before_after(B, "budget_previous_summary.json")}
-"""
-NOW_NOTE = ("" if B is None else
-            ' "Now" here is the first table after the fix\n(`budget_previous_summary.json`, K = 30 / 50),'
-            ' so that the search budget below does not blur it.')
 wall = M.get("wall_time_s_this_invocation", 0)
 trial_wall = sum(t["wall_time_s"] for t in T)
 pomdp_wall = sum(t["wall_time_s"] for t in T if t["planner"].startswith("pomdp"))
@@ -181,8 +170,9 @@ doc = f"""# Table II: driving among pedestrians, beside the paper's
 
 {command()} (3 scenarios x 5 planners x 300 trials, seed 1), committed in
 `results/table2/` ({FILES}). Version {M['version']}, {M['compiler']},
-{M['threads']} threads on {M['host']} (2 cores): {WALL_TEXT}. The POMDP planners search {budget()}; the paper's is K = 100 in 0.3 s of wall clock
-(docs/PERFORMANCE.md compares the two). Const-Speed drove at POMDP-PORCA's mean
+{M['threads']} threads on {M['host']} (2 cores): {WALL_TEXT}. Made under the protocol of
+docs/PROTOCOL.md as of commit {M.get('protocol', {}).get('commit', 'none')}: the POMDP planners search {budget()}; the paper's is K = 100 in 0.3 s of wall clock
+(docs/SENSITIVITY.md runs that budget too). Const-Speed drove at POMDP-PORCA's mean
 speed: {', '.join(f'{k} {x:.3f} m/s' for k, x in M['const_speed_speeds'].items())}.
 
 This page is written by `scripts/make_table2_doc.py` from those files.
@@ -199,17 +189,13 @@ faster than 0.05 m/s; it is a collision when the vehicle then drives toward the 
 
 {claims()}
 
-## Before and after the measurement was fixed
+## Against the previous committed table
 
-The previous table (`previous_summary.json`) counted a collision from Box2D's sensor contacts,
-one step late and gated on the next step's speed; its POMDP moved pedestrians by the speed after
-the action while the world used the speed before it; MAINTAIN was noise-free; and the
-stationary crowd had 40 people. Now: contacts in continuous time over each step (the same test
-the POMDP plans with), one clock, noise on every action, and 20 people, the count chosen by a
-rule fixed before the density sweep was read (docs/SCENARIOS.md).{NOW_NOTE}
+`previous_summary.json` is the table this one replaced (version {P_VERSION}): the same scenarios,
+seeds and metrics, with the planner approximated where the protocol now takes the paper's
+(docs/PROTOCOL.md section 1; docs/SENSITIVITY.md measures each approximation alone).
 
-{before_after(P, "previous_summary.json", B)}
-{BUDGET_SECTION}
+{before_after(P, "previous_summary.json")}
 
 ## Contacts re-measured from the traces
 

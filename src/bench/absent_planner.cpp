@@ -36,7 +36,7 @@ void enter_absent_planners(const std::vector<std::string>& names, const std::vec
   planners::PlannerParams given;  // the shards' --param items, parsed as a run parses them
   for (const auto& item : params) given.add(item);
   for (const auto& name : names) {
-    if (name == "all" || std::find(known.begin(), known.end(), name) != known.end()) continue;
+    if (name == "all" || name == "paper" || std::find(known.begin(), known.end(), name) != known.end()) continue;
     planners::PlannerSpec& spec = stand_ins().emplace_back();
     spec.name = name;
     spec.summary = "a planner of the program that ran these shards (not known here)";

@@ -21,7 +21,8 @@ inline constexpr int kMaxThreads = 1024;
 
 struct BenchConfig {
   std::vector<std::string> scenarios = {"all"};  ///< Names (scenarios/NAME.json), paths, or "all".
-  std::vector<std::string> planners = {"all"};   ///< Planner names or "all".
+  /// Planner names, "paper" (the paper's five, the default) or "all" (every registered planner).
+  std::vector<std::string> planners = {"paper"};
   long long trials = 300;                        ///< Per scenario and planner, >= 1.
   int threads = 0;                               ///< 0: every core.
   std::uint64_t seed = 1;                        ///< Base seed.

@@ -33,8 +33,8 @@ std::vector<std::string> resolve_planners(const std::vector<std::string>& reques
   std::vector<std::string> out;
   const auto known = planners::planner_names();
   for (const auto& p : requested) {
-    if (p == "all") {
-      for (const auto& k : known) {
+    if (p == "all" || p == "paper") {
+      for (const auto& k : p == "all" ? known : planners::paper_planner_names()) {
         if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
       }
       continue;

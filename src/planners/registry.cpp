@@ -42,6 +42,12 @@ const PlannerSpec* find(const std::string& name) {
 
 const std::vector<const PlannerSpec*>& planner_specs() { return planner_list(); }
 
+const std::vector<std::string>& paper_planner_names() {
+  static const std::vector<std::string> names = {"const-speed", "reactive", "dynamic-hybrid-astar", "pomdp-pref-vel",
+                                                 "pomdp-porca"};
+  return names;
+}
+
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;
   for (const PlannerSpec* s : planner_list()) names.push_back(s->name);

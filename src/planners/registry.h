@@ -22,6 +22,9 @@ inline constexpr const char* kPaperPlanner = "pomdp-porca";
 /// Every planner: the built-in ones in the paper's table order, then those added.
 const std::vector<const PlannerSpec*>& planner_specs();
 std::vector<std::string> planner_names();
+/// The paper's five (Table II's rows, in its order): what `porca bench` runs by default
+/// (`--planners paper`); `all` is planner_names().
+const std::vector<std::string>& paper_planner_names();
 /// The planner called `name`; throws InputError listing the known ones.
 const PlannerSpec& planner_spec(const std::string& name);
 

@@ -127,6 +127,20 @@ TEST(BenchCli, TheBinaryKnowsItsVersionAndEveryManifestRecordsIt) {
   EXPECT_TRUE(manifest.contains("source_version"));
 }
 
+TEST(BenchCli, ByDefaultThePapersFivePlannersRunAndAllAddsEveryOther) {
+  TempDir dir;
+  const std::string base = "bench --quiet --scenarios " + std::string(PORCA_SOURCE_DIR) +
+                           "/scenarios/oncoming_crowd.json --trials 1 --set simulation.time_limit=1 --out ";
+  ASSERT_EQ(run_porca(base + dir.file("d")).status, 0);
+  const auto d = nlohmann::json::parse(read_text(dir.file("d/manifest.json")));
+  EXPECT_EQ(d["config"]["planners"], nlohmann::json::parse(
+      R"(["const-speed", "reactive", "dynamic-hybrid-astar", "pomdp-pref-vel", "pomdp-porca"])"));
+  ASSERT_EQ(run_porca(base + dir.file("a") + " --planners all").status, 0);
+  const auto all = nlohmann::json::parse(read_text(dir.file("a/manifest.json")))["config"]["planners"];
+  EXPECT_EQ(all.size(), 6u);
+  EXPECT_EQ(all.back(), "pomdp-adaptive");
+}
+
 TEST(BenchCli, ARunKilledBeforeItsManifestCanStartAgain) {
   // A kill between opening the store and writing the first manifest leaves the lock and an empty
   // trials.jsonl: --resume has no manifest to go by, so a fresh run must take the directory.
