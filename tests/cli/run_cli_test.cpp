@@ -246,7 +246,7 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   for (const char* k : {"p_porca", "p_social_force", "p_oblivious"}) EXPECT_TRUE(stats.contains(k)) << stats.dump();
   // The safety brake: every override is a DECELERATE, and the statistic counts them.
   const auto braked = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --seed 1 --planner pomdp-adaptive "
-                                "--trace " + dir.file("s.json"));
+                                "--set simulation.time_limit=14 --trace " + dir.file("s.json"));
   ASSERT_EQ(braked.status, 0) << braked.err;
   const auto trace = nlohmann::json::parse(read_text(dir.file("s.json")));
   int overrides = 0, decisions = 0;
