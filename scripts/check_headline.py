@@ -3,8 +3,8 @@
 
     scripts/check_headline.py PORCA_BINARY RESULT_DIR [--per-row N] [--source DIR]
 
-1. The result's manifest names the protocol in force: its protocol.commit is the commit that
-   last changed docs/PROTOCOL.md in the source tree.
+1. The result's manifest names the protocol in force: docs/PROTOCOL.md is now what it was at the
+   manifest's protocol.commit (not compared, with a note, when a shallow clone lacks that commit).
 2. A sample of its trials, rerun one by one with `porca run --bench-trial K`, gives the committed
    lines field for field (timing aside): per scenario and planner the N trials (default 2) that
    cost least wall time, so that the check stays cheap and still touches every row. Const-Speed
@@ -19,12 +19,21 @@ import subprocess
 import sys
 
 TIMING = {"planning_ms", "wall_time_s", "realtime_factor", "timeouts"}
+# What a bench line adds to a trial's own line: its index and Const-Speed's matched speed (the
+# rerun is given that speed).
+BENCH_ONLY = {"trial", "const_speed"}
 
 
-def protocol_commit(source):
-    out = subprocess.run(["git", "-C", source, "log", "-1", "--format=%h", "--", "docs/PROTOCOL.md"],
-                         capture_output=True, text=True)
-    return out.stdout.strip() if out.returncode == 0 else ""
+def git(source, *args):
+    return subprocess.run(["git", "-C", source, *args], capture_output=True, text=True)
+
+
+def protocol_unchanged(source, recorded):
+    """True when docs/PROTOCOL.md is now what it was at `recorded`; None when this clone does not
+    hold that commit (a shallow clone), so that it cannot tell."""
+    if not recorded or git(source, "cat-file", "-e", f"{recorded}^{{commit}}").returncode != 0:
+        return None
+    return git(source, "diff", "--quiet", recorded, "--", "docs/PROTOCOL.md").returncode == 0
 
 
 def sample(trials, per_row):
@@ -62,20 +71,25 @@ def main():
     ap.add_argument("--source", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
     a = ap.parse_args()
     manifest = json.load(open(os.path.join(a.result, "manifest.json")))
-    current = protocol_commit(a.source)
     recorded = manifest.get("protocol", {}).get("commit")
-    if not current:
-        sys.exit("check_headline: no git history of docs/PROTOCOL.md in " + a.source)
-    if recorded != current:
-        print(f"check_headline: {a.result} was made under protocol {recorded}, but docs/PROTOCOL.md is now "
-              f"at {current}: rerun it under the current protocol", file=sys.stderr)
+    if not recorded or recorded == "none" or recorded.endswith("-dirty"):
+        print(f"check_headline: {a.result} names no committed protocol ({recorded!r}): rerun it under "
+              f"docs/PROTOCOL.md", file=sys.stderr)
         return 1
+    same = protocol_unchanged(a.source, recorded)
+    if same is False:
+        print(f"check_headline: {a.result} was made under docs/PROTOCOL.md as of {recorded}, and the file has "
+              f"changed since: rerun it under the current protocol", file=sys.stderr)
+        return 1
+    if same is None:
+        print(f"check_headline: commit {recorded} is not in this clone's history (shallow?): the protocol's "
+              f"text is not compared; the trials are", file=sys.stderr)
     trials = [json.loads(line) for line in open(os.path.join(a.result, "trials.jsonl"))]
     checked = 0
     for t in sample(trials, a.per_row):
         now = rerun(a.porca, a.source, manifest, t)
         for k, v in t.items():
-            if k in TIMING or k == "trial":
+            if k in TIMING or k in BENCH_ONLY:
                 continue
             if now.get(k) != v:
                 print(f"check_headline: {t['scenario']} {t['planner']} trial {t['trial']}: {k} is {now.get(k)!r} "
@@ -83,7 +97,7 @@ def main():
                       file=sys.stderr)
                 return 1
         checked += 1
-    print(f"check_headline: {checked} trials of {a.result} reproduce exactly (protocol {current})")
+    print(f"check_headline: {checked} trials of {a.result} reproduce exactly (protocol {recorded})")
     return 0
 
 

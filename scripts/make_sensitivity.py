@@ -121,7 +121,7 @@ def trials_per_decision(cell, sc, p):
 
 def cell_table(name, default, cell):
     out = ["| scenario | planner | success (default -> cell, paired diff [95%]) | collision rate, all trials | "
-           "travel s over both arrived | trials per decision |", "|---|---|---|---|---|---|"]
+           "travel s (each over its arrivals; diff over both arrived) | trials per decision |", "|---|---|---|---|---|---|"]
     # The default over the cell's own trials: a partial or shorter cell is compared like for like.
     d_rows, c_rows = rows_of({k: t for k, t in default.items() if k in cell}), rows_of(cell)
     for sc in SCEN:
