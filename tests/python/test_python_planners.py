@@ -41,7 +41,7 @@ def test_a_python_planner_is_a_planner_of_the_registry():
 
 def test_its_bench_is_the_same_in_one_and_two_processes(tmp_path):
     kw = dict(scenarios=SCENARIOS, planners=[SlowDown, "const-speed", "pomdp-porca"], trials=3, seed=4,
-              params={"pomdp-porca": {"trials": 20}, SlowDown: {"gap": 2.5}}, progress=False)
+              params={"pomdp-porca": {"trials": 20, "rollout_model_range": 0}, SlowDown: {"gap": 2.5}}, progress=False)
     one = porca.bench(out=str(tmp_path / "one"), **kw)
     two = porca.bench(out=str(tmp_path / "two"), processes=2, **kw)
     assert trial_lines(tmp_path / "one") == trial_lines(tmp_path / "two")
@@ -70,7 +70,7 @@ def test_a_cpp_planners_trials_are_the_same_from_python_and_the_cli(tmp_path):
 
 def test_its_shards_merge_with_the_cli_and_from_python_alike(tmp_path):
     kw = dict(scenarios=SCENARIOS, planners=[SlowDown, "pomdp-porca", "const-speed"], trials=3, seed=6,
-              params={SlowDown: {"gap": 4}, "pomdp-porca": {"trials": 20}}, progress=False)
+              params={SlowDown: {"gap": 4}, "pomdp-porca": {"trials": 20, "rollout_model_range": 0}}, progress=False)
     porca.bench(out=str(tmp_path / "whole"), **kw)
     for k in (1, 2):
         porca.bench(out=str(tmp_path / f"s{k}"), shard=f"{k}/2", **kw)
