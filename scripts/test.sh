@@ -3,10 +3,11 @@
 # (including the headless-browser replay test, Release only, the MPI test and the install test),
 # the decision-speed check (scripts/perf_check.sh), the same tests under AddressSanitizer +
 # UndefinedBehaviorSanitizer, the benchmark regression check (scripts/regression.sh), then every
-# libFuzzer target for PORCA_FUZZ_SECONDS each (default 30) after replaying its regression cases
+# libFuzzer target for PORCA_FUZZ_SECONDS each (default 20) after replaying its regression cases
 # (scripts/fuzz.sh). This is what CI runs (.ci/run). The fuzzing runs whatever the machine's load
 # (it was skipped on a loaded machine before); on an idle 2-core machine the whole run takes about
-# 20 minutes, inside CI's 25 (scripts/fuzz.sh all 60 is the longer local run).
+# 23 minutes with the exact planner's regression trials, inside CI's 25 (scripts/fuzz.sh all 60 is the
+# longer local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -22,5 +23,5 @@ ctest --preset asan
 
 scripts/regression.sh
 
-scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-30}"
+scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-20}"
 echo "test.sh: done in ${SECONDS} s"
