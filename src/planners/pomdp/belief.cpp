@@ -13,12 +13,15 @@ IntentionBelief::IntentionBelief(std::vector<sim::Vec2> goals, const BeliefParam
   if (params_.likelihood == Likelihood::kModel) {
     throw InputError("the model likelihood of the intention belief needs a motion model");
   }
+  initial_ = make_initial();
 }
 
 IntentionBelief::IntentionBelief(const sim::Scenario& scenario, const models::MotionModel& model,
                                  const BeliefParams& params)
     : goals_(scenario.goals), params_(params),
-      behaviours_{Behaviour{params.likelihood == Likelihood::kModel ? &model : nullptr, 1.0}}, scenario_(&scenario) {}
+      behaviours_{Behaviour{params.likelihood == Likelihood::kModel ? &model : nullptr, 1.0}}, scenario_(&scenario) {
+  initial_ = make_initial();
+}
 
 IntentionBelief::IntentionBelief(const sim::Scenario& scenario, std::vector<Behaviour> behaviours,
                                  const BeliefParams& params)
@@ -30,13 +33,14 @@ IntentionBelief::IntentionBelief(const sim::Scenario& scenario, std::vector<Beha
   }
   if (behaviours_.empty()) throw InputError("the belief needs at least one behaviour");
   for (auto& b : behaviours_) b.prior /= total;
+  initial_ = make_initial();
 }
 
 bool IntentionBelief::with_model() const {
   return std::any_of(behaviours_.begin(), behaviours_.end(), [](const Behaviour& b) { return b.model != nullptr; });
 }
 
-std::vector<double> IntentionBelief::initial() const {
+std::vector<double> IntentionBelief::make_initial() const {
   const std::size_t k = static_cast<std::size_t>(intentions());
   std::vector<double> p(k * behaviours_.size());
   for (std::size_t b = 0; b < behaviours_.size(); ++b) {
@@ -49,7 +53,7 @@ std::vector<double> IntentionBelief::initial() const {
 
 std::vector<double> IntentionBelief::joint(int id) const {
   const auto it = tracks_.find(id);
-  return it != tracks_.end() ? it->second.p : initial();
+  return it != tracks_.end() ? it->second.p : initial_;
 }
 
 std::vector<double> IntentionBelief::distribution(int id) const {
@@ -130,11 +134,11 @@ void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int prev
   // The mix keeps every hypothesis alive: toward uniform intentions, and, with several behaviours,
   // toward the behaviours' prior, so that evidence for none (people standing beside a vehicle that
   // stands move the same under every behaviour) leaves the belief where the prior put it.
-  const std::vector<double> start = behaviours_.size() > 1 ? initial() : std::vector<double>{};
+  const bool one = behaviours_.size() == 1;
   for (std::size_t h = 0; h < m; ++h) {
     const double normalised = total > 0 ? t.p[h] / total : 1.0 / static_cast<double>(m);
-    t.p[h] = start.empty() ? (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m)
-                           : (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix * start[h];
+    t.p[h] = one ? (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m)
+                 : (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix * initial_[h];
   }
 }
 
@@ -145,7 +149,7 @@ void IntentionBelief::update(const sim::Observation& obs) {
   for (const auto& ped : obs.pedestrians) {
     auto it = tracks_.find(ped.id);
     if (it == tracks_.end()) {
-      tracks_.emplace(ped.id, Track{ped.position, obs.time, initial()});
+      tracks_.emplace(ped.id, Track{ped.position, obs.time, initial_});
       continue;
     }
     Track& t = it->second;

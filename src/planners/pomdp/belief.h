@@ -89,12 +89,14 @@ class IntentionBelief {
   /// previous observation, or -1) at `position`.
   sim::Vec2 expected_velocity(std::size_t b, std::size_t g, int previous_index, const sim::Vec2& position,
                               double dt) const;
-  std::vector<double> initial() const;
+  /// A new pedestrian's joint distribution: the behaviour prior times uniform intentions.
+  std::vector<double> make_initial() const;
   bool with_model() const;
 
   std::vector<sim::Vec2> goals_;
   BeliefParams params_;
   std::vector<Behaviour> behaviours_;  ///< At least one; priors normalised.
+  std::vector<double> initial_;  ///< make_initial(), fixed once the priors are.
   const sim::Scenario* scenario_ = nullptr;
   std::unordered_map<int, Track> tracks_;
   // kModel: the previous observation and the scratch of its crowd steps.

@@ -130,6 +130,13 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), std::move(fields));
 }
 
+/// A wall-clock search needs a positive budget.
+void check_budget(const PomdpConfig& c, const std::string& planner) {
+  if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
+    throw InputError("--param " + planner + ".time_per_move: must be > 0 when " + planner + ".trials=0");
+  }
+}
+
 PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
   return make_planner_spec<PomdpConfig>(
       name, std::move(summary), pomdp_fields(name),
@@ -140,11 +147,7 @@ PlannerSpec pomdp_spec(const std::string& name, std::string summary) {
                                               sim::make_model(c.motion_model, sc.crowd.params, sc.file, "/crowd/params"),
                                               c.despot, c.pomdp, c.belief);
       },
-      [](const PomdpConfig& c, const std::string& planner) {
-        if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
-          throw InputError("--param " + planner + ".time_per_move: must be > 0 when " + planner + ".trials=0");
-        }
-      });
+      check_budget);
 }
 
 }  // namespace
@@ -178,9 +181,7 @@ const PlannerSpec& pomdp_adaptive_spec() {
                                               c.despot, c.pomdp, c.belief, c.safety_brake);
       },
       [](const PomdpConfig& c, const std::string& planner) {
-        if (c.despot.max_trials == 0 && c.despot.time_per_move <= 0.0) {
-          throw InputError("--param " + planner + ".time_per_move: must be > 0 when " + planner + ".trials=0");
-        }
+        check_budget(c, planner);
         const auto& b = c.behaviours;
         if (!(b.porca > 0.0 || b.social_force > 0.0 || b.oblivious > 0.0)) {
           throw InputError("--param " + planner + ".prior_porca, prior_social_force, prior_oblivious: all are 0 "
