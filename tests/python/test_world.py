@@ -8,24 +8,33 @@ import pytest
 import porca
 from conftest import cli, cli_run, without_timing
 
-# One scenario each, the cheap ones for the expensive planners.
+# One scenario each, the cheap ones for the expensive planners. These test the path from Python to
+# the C++ planner and world, not the planner: POMDP-PORCA plans with Pref-Vel rollouts
+# (rollout_model_range 0), which is the same code path at a fifth of the exact default's cost
+# (minutes under the sanitizers otherwise).
+CHEAP = {"pomdp-porca": {"rollout_model_range": 0}}
 CASES = [("const-speed", "plaza_150", 3), ("reactive", "oncoming_crowd", 4),
          ("dynamic-hybrid-astar", "stationary_crowd", 5), ("pomdp-pref-vel", "oncoming_crowd", 6),
          ("pomdp-porca", "stationary_crowd", 7)]
 
 
+def cli_params(planner: str) -> list:
+    return [a for k, v in CHEAP.get(planner, {}).items() for a in ("--param", f"{planner}.{k}={v}")]
+
+
 @pytest.mark.parametrize("planner,scenario,seed", CASES)
 def test_a_builtin_planner_driven_from_python_gives_the_clis_record(planner, scenario, seed):
-    world = porca.run_trial(scenario, planner, seed)
+    world = porca.run_trial(scenario, planner, seed, params=CHEAP.get(planner))
     ours = without_timing(world.result())
-    theirs = without_timing(cli_run(scenario, planner, seed))
+    theirs = without_timing(cli_run(scenario, planner, seed, *cli_params(planner)))
     assert ours == theirs
 
 
 def test_the_trace_is_the_clis_too(tmp_path):
-    world = porca.run_trial("oncoming_crowd", "pomdp-porca", 2, trace=True)
+    world = porca.run_trial("oncoming_crowd", "pomdp-porca", 2, params=CHEAP["pomdp-porca"], trace=True)
     path = tmp_path / "cli.json"
-    cli("run", "--scenario", "oncoming_crowd", "--planner", "pomdp-porca", "--seed", "2", "--trace", str(path))
+    cli("run", "--scenario", "oncoming_crowd", "--planner", "pomdp-porca", "--seed", "2", "--trace", str(path),
+        *cli_params("pomdp-porca"))
     assert json.loads(world.trace()) == json.loads(path.read_text())
 
 
