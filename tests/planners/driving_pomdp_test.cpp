@@ -546,6 +546,52 @@ TEST_P(ReusedSearch, WithItsTablesSearchesAsAFreshOne) {
   }
 }
 
+TEST_P(ReusedSearch, ExpandingFromTheRolloutsFirstStepSearchesAsSteppingAgain) {
+  // An expansion takes the pedestrians' half of the default action's step from the particle's
+  // rollout (same state, same stream value) instead of simulating it: the same tree to the bit.
+  // With Pref-Vel for the far pedestrians in rollouts (rollout_model_range 1 m), a rollout's
+  // step is not the tree's, and the expansions must simulate.
+  const sim::Scenario s = sparse_scene(GetParam());
+  const auto model = sim::make_model(GetParam(), s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  std::vector<planners::DrivingPomdp::State> particles;
+  for (int k = 0; k < 12; ++k) {
+    planners::DrivingPomdp::State st;
+    st.speed = 0.5;
+    for (int i = 0; i < 4; ++i) {
+      st.pedestrians.push_back({{2.0 + i, 0.9 - 0.6 * i}, {-0.5, 0.1 * i}, 1.0, 0.3, (k + i) % 3});
+    }
+    particles.push_back(st);
+  }
+  for (const double range : {std::numeric_limits<double>::infinity(), 1.0}) {
+    planners::DrivingPomdpParams pp;
+    pp.rollout_model_range = range;
+    const planners::DrivingPomdp pomdp(s, *model, path, pp);
+    const auto search = [&](bool from_rollouts) {
+      planners::DespotParams p;
+      p.scenarios = 12;
+      p.max_trials = 40;
+      p.rollout_depth = 6;
+      p.continue_rollouts = true;
+      p.expand_from_rollouts = from_rollouts;
+      planners::Despot<planners::DrivingPomdp> d(pomdp, p);
+      planners::DespotStats st;
+      const int a = d.search(particles, 5, &st);
+      return std::make_pair(std::make_tuple(a, st.nodes, st.lower, st.upper, st.particle_steps, st.rollout_steps),
+                            st.expansions_from_rollouts);
+    };
+    const auto taken = search(true), simulated = search(false);
+    EXPECT_EQ(taken.first, simulated.first) << range;
+    EXPECT_EQ(simulated.second, 0);
+    const bool moves_as_steps = range == std::numeric_limits<double>::infinity() || GetParam() == "pref-vel";
+    if (moves_as_steps) {
+      EXPECT_GT(taken.second, 12) << range;  // the root's twelve particles, and further down
+    } else {
+      EXPECT_EQ(taken.second, 0) << range;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, ReusedSearch, ::testing::Values("porca", "pref-vel"),
                          [](const auto& param_info) {
                            return param_info.param == "pref-vel" ? std::string("pref_vel") : param_info.param;

@@ -27,6 +27,11 @@
 // fills next[a], out[a] for every action at once, exactly as step() would: expansions use it to
 // share the work that does not depend on the action. Optionally rollout_step(State&, uint64_t,
 // int, Scratch&): the simulation rollouts use for the lower bound (a cheaper one), step() else.
+// Optionally step_actions_after(const State&, uint64_t random, const State& after, int action,
+// State* next, StepOutcome* out, Scratch&) with rollouts_move_as_steps() const: step_actions()
+// told `after`, the state that step(s, random, action) gives, which a particle's rollout already
+// simulated (same state, same stream value): a model takes from it what does not depend on the
+// action instead of simulating it again; it must equal step_actions().
 // Optionally reset_scratch(Scratch&) const: makes a used scratch act as a fresh one (each search
 // calls it instead of constructing its scratch anew).
 //
@@ -74,6 +79,11 @@ struct DespotParams {
   /// rollout_depth rewards of memory per particle: it pays when a model step costs much more
   /// than copying a state (the driving POMDP), not for RockSample.
   bool continue_rollouts = false;
+  /// With continue_rollouts, and a model with step_actions_after() whose rollouts move as its
+  /// steps: each rollout keeps its states, and expanding a particle starts from its rollout's
+  /// first step instead of simulating it again (same values to the last bit). The kept states
+  /// cost copying one per rollout step; false keeps only the last.
+  bool expand_from_rollouts = true;
   /// With threads > 1, loops over fewer particles than this stay on one thread (an expansion's
   /// step of its node's particles; its rollouts, counted over all its new nodes). Forking costs a
   /// few microseconds: a model whose steps cost nanoseconds (RockSample) needs many particles to
@@ -92,6 +102,8 @@ struct DespotStats {
   long long nodes = 0;  ///< Belief nodes in the tree.
   long long particle_steps = 0;  ///< Particle-actions stepped in expansions (a step per action).
   long long rollout_steps = 0;   ///< Model steps simulated in rollouts.
+  /// Particles whose expansion started from their rollout's first step (expand_from_rollouts).
+  long long expansions_from_rollouts = 0;
   int max_depth = 0;
   double lower = 0.0;   ///< Root bounds (values per unit weight).
   double upper = 0.0;
@@ -166,6 +178,7 @@ class Despot {
       stats->nodes = static_cast<long long>(vnodes_.size());
       stats->particle_steps = particle_steps_;
       stats->rollout_steps = rollout_steps_;
+      stats->expansions_from_rollouts = expansions_from_rollouts_;
       stats->max_depth = max_depth_seen_;
       stats->lower = vnodes_[0].lower / vnodes_[0].weight;
       stats->upper = vnodes_[0].upper / vnodes_[0].weight;
@@ -233,7 +246,10 @@ class Despot {
         state += model_->state_bytes(states_[static_cast<std::size_t>(vnodes_[0].particles[0])]);
       }
     }
-    const double kept_rollout = params_.continue_rollouts ? state + params_.rollout_depth * sizeof(double) : 0.0;
+    const double kept_rollout =
+        params_.continue_rollouts
+            ? state * (keeps_paths() ? 1.0 + params_.rollout_depth : 1.0) + params_.rollout_depth * sizeof(double)
+            : 0.0;
     return static_cast<double>(vnodes_.size()) * (sizeof(VNode) + 4.0 * sizeof(int)) +
            static_cast<double>(qnodes_.size()) * (sizeof(QNode) + 2.0 * sizeof(int)) +
            static_cast<double>(particles_used_) * (state + kept_rollout + sizeof(int));
@@ -262,7 +278,7 @@ class Despot {
     vnodes_.clear();
     qnodes_.clear();
     particles_used_ = 0;  // states_ and rollouts_ keep their slots (and their memory)
-    particle_steps_ = rollout_steps_ = 0;
+    particle_steps_ = rollout_steps_ = expansions_from_rollouts_ = 0;
     discount_pow_.resize(static_cast<std::size_t>(params_.max_depth) + 2);
     for (std::size_t d = 0; d < discount_pow_.size(); ++d) {
       discount_pow_[d] = std::pow(model_->discount(), static_cast<double>(d));
@@ -361,20 +377,38 @@ class Despot {
     r.first_action = model_->default_action(start);
     r.rewards.clear();
     r.terminal = false;
+    r.end = 0;
+    const bool keep = keeps_paths();
     const int from = reuse_from_[static_cast<std::size_t>(p)];
-    const Rollout* parent = from >= 0 ? &rollouts_[static_cast<std::size_t>(from)] : nullptr;
+    // The parent's expansion (which read its first step) is done, and only this particle
+    // continues it: its states are handed on, not copied.
+    Rollout* parent = from >= 0 ? &rollouts_[static_cast<std::size_t>(from)] : nullptr;
     if (parent && static_cast<int>(parent->rewards.size()) - 1 <= remaining &&
         (!parent->terminal || parent->rewards.size() >= 2)) {
       r.rewards.assign(parent->rewards.begin() + 1, parent->rewards.end());
       r.terminal = parent->terminal;
-      r.last = parent->last;
-    } else {
+      if (keep) {
+        // Its first state is done with: rotated to the back, where its memory is reused.
+        std::swap(r.path, parent->path);
+        std::rotate(r.path.begin(), r.path.begin() + 1, r.path.begin() + static_cast<std::ptrdiff_t>(parent->end));
+        r.end = parent->end - 1;
+        parent->end = 0;
+      } else {
+        r.last = parent->last;
+      }
+    } else if (!keep) {
       r.last = start;
     }
     const std::size_t reused = r.rewards.size();
     for (int t = static_cast<int>(reused); t < remaining && !r.terminal; ++t) {
-      const int a = model_->default_action(r.last);
-      const StepOutcome o = rollout_step(r.last, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
+      State* s = &r.last;
+      if (keep) {  // the next state begins as a copy of the one before
+        if (r.path.size() == r.end) r.path.emplace_back();
+        r.path[r.end] = r.end > 0 ? r.path[r.end - 1] : start;
+        s = &r.path[r.end++];
+      }
+      const int a = model_->default_action(*s);
+      const StepOutcome o = rollout_step(*s, stream(scenario_of_[static_cast<std::size_t>(p)], depth + t), a, sc);
       r.rewards.push_back(o.reward);
       r.terminal = o.terminal;
     }
@@ -384,7 +418,7 @@ class Despot {
       value += discount * reward;
       discount *= model_->discount();
     }
-    if (!r.terminal) value += discount * model_->leaf_value(r.last);
+    if (!r.terminal) value += discount * model_->leaf_value(!keep ? r.last : r.end > 0 ? r.path[r.end - 1] : start);
     return value;
   }
 
@@ -448,13 +482,23 @@ class Despot {
     next_states_.resize(n * actions);
     outcomes_.resize(n * actions);
     particle_steps_ += static_cast<long long>(n * actions);
-#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (parallel(n))
+    // Particles whose step their rollout already took cost a copy: not worth a fork.
+    std::size_t to_simulate = n;
+    if (keeps_paths()) {
+      for (const int p : parts) to_simulate -= first_rollout_step(p) != nullptr;
+      expansions_from_rollouts_ += static_cast<long long>(n - to_simulate);
+    }
+#pragma omp parallel for num_threads(std::max(1, params_.threads)) schedule(static) if (parallel(to_simulate))
     for (std::size_t i = 0; i < n; ++i) {
       const int p = parts[i];
       const State& from = states_[static_cast<std::size_t>(p)];
       const std::uint64_t u = stream(scenario_of_[static_cast<std::size_t>(p)], depth);
       Scratch& sc = scratch(omp_get_thread_num());
-      if constexpr (requires { model_->step_actions(from, u, &next_states_[0], &outcomes_[0], sc); }) {
+      if (const State* after = first_rollout_step(p)) {
+        // The particle's rollout took the default action's step from here with this stream.
+        step_actions_after(from, u, *after, rollouts_[static_cast<std::size_t>(p)].first_action,
+                           &next_states_[i * actions], &outcomes_[i * actions], sc);
+      } else if constexpr (requires { model_->step_actions(from, u, &next_states_[0], &outcomes_[0], sc); }) {
         // The model steps all actions at once (sharing what does not depend on the action);
         // it must equal one step() per action.
         model_->step_actions(from, u, &next_states_[i * actions], &outcomes_[i * actions], sc);
@@ -464,6 +508,32 @@ class Despot {
           outcomes_[i * actions + a] = model_->step(next_states_[i * actions + a], u, static_cast<int>(a), sc);
         }
       }
+    }
+  }
+
+  /// Rollouts keep their states for the expansions (DespotParams::expand_from_rollouts)?
+  bool keeps_paths() const {
+    if constexpr (requires(const State& s, std::uint64_t u, State* next, StepOutcome* out, Scratch& sc) {
+                    model_->step_actions_after(s, u, s, 0, next, out, sc);
+                    { model_->rollouts_move_as_steps() } -> std::convertible_to<bool>;
+                  }) {
+      return params_.continue_rollouts && params_.expand_from_rollouts && model_->rollouts_move_as_steps();
+    } else {
+      return false;
+    }
+  }
+
+  /// The state after the first step of particle p's rollout, if it is kept.
+  const State* first_rollout_step(int p) const {
+    if (!keeps_paths()) return nullptr;
+    const Rollout& r = rollouts_[static_cast<std::size_t>(p)];
+    return r.end > 0 ? &r.path[0] : nullptr;
+  }
+
+  void step_actions_after(const State& from, std::uint64_t u, const State& after, int action, State* next,
+                          StepOutcome* out, Scratch& sc) const {
+    if constexpr (requires { model_->step_actions_after(from, u, after, action, next, out, sc); }) {
+      model_->step_actions_after(from, u, after, action, next, out, sc);
     }
   }
 
@@ -662,12 +732,16 @@ class Despot {
     int first_action = -1;
     std::vector<double> rewards;  ///< Per step, undiscounted.
     bool terminal = false;        ///< The last step ended the episode.
-    State last;                   ///< The state after the last step (unused when terminal).
+    State last;                   ///< The state after the last step (unused when terminal or kept).
+    /// Kept states (keeps_paths()): path[t] is the state after step t + 1, for t < end (the
+    /// slots beyond keep their memory for the next rollout).
+    std::vector<State> path;
+    std::size_t end = 0;
   };
   std::vector<Rollout> rollouts_;
   std::vector<int> reuse_from_;  ///< The parent particle whose rollout it continues, or -1.
   int max_depth_seen_ = 0;
-  long long particle_steps_ = 0, rollout_steps_ = 0;
+  long long particle_steps_ = 0, rollout_steps_ = 0, expansions_from_rollouts_ = 0;
   std::vector<long long> rollout_steps_counted_;  ///< Per thread, summed into rollout_steps_.
 };
 

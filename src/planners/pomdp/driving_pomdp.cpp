@@ -310,6 +310,28 @@ void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* nex
   }
 }
 
+bool DrivingPomdp::rollouts_move_as_steps() const {
+  return params_.rollout_model_range == std::numeric_limits<double>::infinity() || agents_independent();
+}
+
+void DrivingPomdp::step_actions_after(const State& s, std::uint64_t random, const State& after, int /*action*/,
+                                      State* next, StepOutcome* out, Scratch& scratch) const {
+  // Under every action the pedestrians end where they do in `after` (they react to v_t, the same
+  // for all), and the vehicle's half of the step is replayed from the same normal.
+  const std::size_t n = s.pedestrians.size();
+  next[0] = s;
+  std::copy(after.pedestrians.begin(), after.pedestrians.end(), next[0].pedestrians.begin());
+  scratch.starts.resize(n);
+  for (std::size_t i = 0; i < n; ++i) scratch.starts[i] = s.pedestrians[i].position;
+  const double vehicle_normal = scratch.noise.get(random, n).vehicle;
+  const std::uint64_t crowd = crowd_observation(next[0]);
+  for (int a = num_actions() - 1; a >= 0; --a) {
+    if (a > 0) next[a] = next[0];
+    out[a] = move_vehicle(next[a], vehicle_normal, a, scratch.starts);
+    out[a].observation = observation(next[a], crowd);
+  }
+}
+
 double DrivingPomdp::upper_bound(const State& s) const {
   // No collision, accelerate as soon as possible: no action sequence does better.
   const double vmax = scenario_.vehicle.max_speed;

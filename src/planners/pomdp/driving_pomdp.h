@@ -165,6 +165,13 @@ class DrivingPomdp {
   /// move the same under every action and are stepped once (next[a] equals step(s, a)).
   void step_actions(const State& s, std::uint64_t random, State* next, StepOutcome* out,
                     Scratch& scratch) const;
+  /// step_actions() when `after` is step(s, random, action) (a rollout's first step): the
+  /// pedestrians are taken from it instead of moved again. Needs rollouts_move_as_steps().
+  void step_actions_after(const State& s, std::uint64_t random, const State& after, int action, State* next,
+                          StepOutcome* out, Scratch& scratch) const;
+  /// Rollout steps move the pedestrians as tree steps do: the paper's planner (the model for
+  /// everyone, rollout_model_range infinite), or a crowd that ignores the vehicle.
+  bool rollouts_move_as_steps() const;
   double upper_bound(const State& s) const;
   /// What a state holds beyond sizeof(State) (DESPOT's memory bound).
   double state_bytes(const State& s) const { return static_cast<double>(s.pedestrians.capacity() * sizeof(Pedestrian)); }
