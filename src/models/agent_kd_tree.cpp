@@ -1,6 +1,7 @@
 #include "models/agent_kd_tree.h"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 
 namespace porca::models {
@@ -95,16 +96,23 @@ void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max
 
 void AgentKdTree::scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
                        std::size_t begin, std::size_t end, NeighborList& out) const {
+  // Which items are in range is a coin toss per item, which a branch mispredicts: they are
+  // picked without one first (against the range at the start, a superset), then inserted in
+  // item order against the range as it shrinks, which decides as the one loop did.
+  std::array<NeighborList::Entry, kMaxScan> in_range;
   const double px = position.x();
   const double py = position.y();
+  std::size_t m = 0;
   for (std::size_t i = begin; i < end; ++i) {
     const Item& item = items_[i];
     const double dx = px - item.x;
     const double dy = py - item.y;
     const double dist_sq = dx * dx + dy * dy;
-    if (dist_sq < range_sq && item.index != self) {
-      out.insert(dist_sq, item.index, max_neighbors, range_sq);
-    }
+    in_range[m] = {dist_sq, item.index};
+    m += static_cast<std::size_t>((dist_sq < range_sq) & (item.index != self));
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    if (in_range[k].dist_sq < range_sq) out.insert(in_range[k].dist_sq, in_range[k].index, max_neighbors, range_sq);
   }
 }
 

@@ -79,7 +79,9 @@ class AgentKdTree {
 
   /// Crowds this small (a POMDP's twenty pedestrians) are queried by one scan of the items in
   /// tree order instead of a descent.
-  bool scanned_whole() const { return items_.size() <= 2 * static_cast<std::size_t>(kMaxLeafSize); }
+  bool scanned_whole() const { return items_.size() <= kMaxScan; }
+  /// The most items one scan reads: a crowd scanned whole, or a leaf.
+  static constexpr std::size_t kMaxScan = 2 * static_cast<std::size_t>(kMaxLeafSize);
   void build_node(std::size_t begin, std::size_t end, std::size_t node);
   void scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
             std::size_t begin, std::size_t end, NeighborList& out) const;
