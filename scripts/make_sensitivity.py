@@ -74,6 +74,17 @@ def load_cells():
     return by_key([t for t in table2 if t["trial"] < N]), cells, manifests
 
 
+def partial_status(name):
+    """A cell's status when it has no complete run: not run, or how far its run got."""
+    mf = os.path.join(SD, name, "manifest.json")
+    if not os.path.exists(mf):
+        return "**not run**"
+    c = json.load(open(mf))["config"]
+    planned = len(c["scenarios"]) * len(c["planners"]) * c["trials"]
+    done = len(lines(os.path.join(SD, name)))
+    return f"**partial** ({done} of {planned} trials; not used below)"
+
+
 def row_stats(trials):
     arrived = [t for t in trials if t["reached_goal"]]
     return {
@@ -189,7 +200,7 @@ def main():
             "trials where both arrived (n pairs shown).", "", "## The cells", "",
             "| choice | cell | protocol default | status | version |", "|---|---|---|---|---|"]
     for name, choice, setting, dflt in CELLS:
-        status = "run" if name in cells else "**not run**"
+        status = "run" if name in cells else partial_status(name)
         if name in DEPTH:
             status = "from Table II's trials" if name in cells else "**not run** (Table II predates the depth meters)"
         version = manifests[name].get("version") if name in manifests else "-"
