@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/planner_bench.h"
 #include "commands.h"
 #include "core/output_file.h"
 #include "sim/model_spec.h"
@@ -114,6 +115,8 @@ void run_crowd_bench(const BenchOptions& o) {
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted[sorted.size() / 2];
   const double agent_steps = static_cast<double>(o.n) * o.steps;
+  // The same fixed workload planner-bench divides by: CI compares the ratio, not the time.
+  const double reference_ms = bench::reference_workload_ms();
   nlohmann::json line = {{"bench", "crowd-circle"},
                          {"model", o.model},
                          {"agents", o.n},
@@ -123,7 +126,9 @@ void run_crowd_bench(const BenchOptions& o) {
                          {"wall_s", median},
                          {"ns_per_agent_step", median / agent_steps * 1e9},
                          {"ns_per_agent_step_min", sorted.front() / agent_steps * 1e9},
-                         {"ns_per_agent_step_max", sorted.back() / agent_steps * 1e9}};
+                         {"ns_per_agent_step_max", sorted.back() / agent_steps * 1e9},
+                         {"reference_ms", reference_ms},
+                         {"ratio_to_reference", median * 1e3 / reference_ms}};
   std::cout << line.dump() << std::endl;
 }
 
