@@ -6,7 +6,12 @@
 
 namespace porca::models {
 
-void AgentKdTree::build(std::span<const Vec2> positions) {
+namespace {
+/// Below this many agents a build is too short to pay for a second thread's start.
+constexpr std::size_t kParallelBuildMinAgents = 2048;
+}  // namespace
+
+void AgentKdTree::build(std::span<const Vec2> positions, int threads) {
   const std::size_t n = positions.size();
   if (n < items_.size()) items_.clear();
   for (std::size_t i = items_.size(); i < n; ++i) {
@@ -22,17 +27,38 @@ void AgentKdTree::build(std::span<const Vec2> positions) {
     return;
   }
   nodes_.resize(2 * n - 1);
-  build_node(0, n, 0);
+  if (threads < 2 || n < kParallelBuildMinAgents || !split_node(0, n, 0)) {
+    build_node(0, n, 0);
+    return;
+  }
+  // The root split serially, each half on a thread: they touch disjoint items and nodes.
+  const Node& root = nodes_[0];
+  const std::size_t middle = nodes_[root.right].begin;
+#pragma omp parallel sections num_threads(2)
+  {
+#pragma omp section
+    build_node(0, middle, root.left);
+#pragma omp section
+    build_node(middle, n, root.right);
+  }
 }
 
 void AgentKdTree::build_node(std::size_t begin, std::size_t end, std::size_t node) {
+  if (!split_node(begin, end, node)) return;
+  const Node& nd = nodes_[node];
+  const std::size_t middle = nodes_[nd.right].begin;
+  build_node(begin, middle, nd.left);
+  build_node(middle, end, nd.right);
+}
+
+bool AgentKdTree::split_node(std::size_t begin, std::size_t end, std::size_t node) {
   Node& nd = nodes_[node];
   nd.begin = begin;
   nd.end = end;
   const bool leaf = end - begin <= static_cast<std::size_t>(kMaxLeafSize);
   // A small crowd is queried by one scan in item order: only the order matters, and the leaves'
   // boxes, which do not change it, are never read.
-  if (leaf && scanned_whole()) return;
+  if (leaf && scanned_whole()) return false;
   nd.min_x = nd.max_x = items_[begin].x;
   nd.min_y = nd.max_y = items_[begin].y;
   for (std::size_t i = begin + 1; i < end; ++i) {
@@ -41,7 +67,7 @@ void AgentKdTree::build_node(std::size_t begin, std::size_t end, std::size_t nod
     nd.max_y = std::max(nd.max_y, items_[i].y);
     nd.min_y = std::min(nd.min_y, items_[i].y);
   }
-  if (leaf) return;
+  if (leaf) return false;
 
   const bool vertical = nd.max_x - nd.min_x > nd.max_y - nd.min_y;
   const double split = vertical ? 0.5 * (nd.max_x + nd.min_x) : 0.5 * (nd.max_y + nd.min_y);
@@ -61,12 +87,12 @@ void AgentKdTree::build_node(std::size_t begin, std::size_t end, std::size_t nod
     ++left;
     ++right;
   }
-  const std::size_t left_child = node + 1;
-  const std::size_t right_child = node + 2 * (left - begin);
-  nd.left = left_child;
-  nd.right = right_child;
-  build_node(begin, left, left_child);
-  build_node(left, end, right_child);
+  nd.left = node + 1;
+  nd.right = node + 2 * (left - begin);
+  // The right child's range is known before it is built: its begin tells the caller where the
+  // left child's items end.
+  nodes_[nd.right].begin = left;
+  return true;
 }
 
 void AgentKdTree::query(const Vec2& position, int self, double range_sq, int max_neighbors,

@@ -47,8 +47,9 @@ class AgentKdTree {
 
   /// Rebuilds the tree over `positions` (indexed like the agents). The permutation is kept
   /// between calls with the same number of agents; agents added at the end are appended to it,
-  /// and any other change of count starts afresh from index order.
-  void build(std::span<const Vec2> positions);
+  /// and any other change of count starts afresh from index order. With `threads` > 1 a large
+  /// crowd's two halves are built side by side (disjoint items and nodes: the same tree).
+  void build(std::span<const Vec2> positions, int threads = 1);
 
   /// The at most `max_neighbors` agents other than `self` strictly closer than sqrt(range_sq)
   /// to `position`, nearest first.
@@ -83,6 +84,9 @@ class AgentKdTree {
   /// The most items one scan reads: a crowd scanned whole, or a leaf.
   static constexpr std::size_t kMaxScan = 2 * static_cast<std::size_t>(kMaxLeafSize);
   void build_node(std::size_t begin, std::size_t end, std::size_t node);
+  /// Fills node's box and splits its items; false for a leaf. The children are then node + 1
+  /// (items [begin, nodes_[node].right's begin)) and nodes_[node].right.
+  bool split_node(std::size_t begin, std::size_t end, std::size_t node);
   void scan(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,
             std::size_t begin, std::size_t end, NeighborList& out) const;
   void query_node(const Vec2& position, int self, double& range_sq, std::size_t max_neighbors,

@@ -178,7 +178,7 @@ void Orca::compute(const CrowdView& crowd, double dt, std::span<AgentUpdate> out
   OrcaScratch& sc = ws.scratch<OrcaScratch>();
   sc.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) sc.positions[i] = crowd.agents[i].position;
-  sc.tree.build(sc.positions);
+  sc.tree.build(sc.positions, std::max(1, ws.threads));
 
   const int threads = std::max(1, ws.threads);
   if (sc.per_thread.size() < static_cast<std::size_t>(threads)) {

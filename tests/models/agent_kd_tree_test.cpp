@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -32,6 +33,35 @@ TEST(AgentKdTree, MatchesBruteForceKNearest) {
         EXPECT_EQ(found.entries[n].index, all[n].second);
         EXPECT_EQ(found.entries[n].dist_sq, all[n].first);
       }
+    }
+  }
+}
+
+TEST(AgentKdTree, TwoThreadsBuildTheSameTree) {
+  // The halves of a large crowd are built side by side: every answer, ties and their order
+  // included, must be the serial tree's, over steps that reuse the permutation. A lattice with
+  // exact distance ties, and a random crowd.
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(0.0, 120.0);
+  for (const bool lattice : {true, false}) {
+    std::vector<Vec2> points;
+    for (int i = 0; i < 4000; ++i) {
+      points.push_back(lattice ? Vec2(1.5 * (i % 64), 1.5 * (i / 64)) : Vec2(u(gen), u(gen)));
+    }
+    AgentKdTree serial, parallel;
+    for (int step = 0; step < 3; ++step) {
+      serial.build(points, 1);
+      parallel.build(points, 2);
+      NeighborList a, b;
+      for (int i = 0; i < 4000; i += 7) {
+        serial.query(points[static_cast<std::size_t>(i)], i, 25.0, 10, a);
+        parallel.query(points[static_cast<std::size_t>(i)], i, 25.0, 10, b);
+        ASSERT_EQ(a.entries.size(), b.entries.size());
+        for (std::size_t k = 0; k < a.entries.size(); ++k) {
+          ASSERT_EQ(a.entries[k].index, b.entries[k].index) << lattice << " " << step << " " << i;
+        }
+      }
+      for (auto& p : points) p += Vec2(0.3 * std::sin(p.y()), 0.3 * std::cos(p.x()));
     }
   }
 }
