@@ -399,12 +399,14 @@ class Despot {
     } else if (!keep) {
       r.last = start;
     }
+    // The state the rollout has reached.
+    const auto current = [&]() -> const State& { return !keep ? r.last : r.end > 0 ? r.path[r.end - 1] : start; };
     const std::size_t reused = r.rewards.size();
     for (int t = static_cast<int>(reused); t < remaining && !r.terminal; ++t) {
       State* s = &r.last;
       if (keep) {  // the next state begins as a copy of the one before
         if (r.path.size() == r.end) r.path.emplace_back();
-        r.path[r.end] = r.end > 0 ? r.path[r.end - 1] : start;
+        r.path[r.end] = current();
         s = &r.path[r.end++];
       }
       const int a = model_->default_action(*s);
@@ -418,7 +420,7 @@ class Despot {
       value += discount * reward;
       discount *= model_->discount();
     }
-    if (!r.terminal) value += discount * model_->leaf_value(!keep ? r.last : r.end > 0 ? r.path[r.end - 1] : start);
+    if (!r.terminal) value += discount * model_->leaf_value(current());
     return value;
   }
 

@@ -301,11 +301,16 @@ void DrivingPomdp::step_actions(const State& s, std::uint64_t random, State* nex
                                 Scratch& scratch) const {
   next[0] = s;
   const double vehicle_normal = advance_pedestrians(next[0], random, scratch, false);
+  move_vehicle_all_actions(next, out, vehicle_normal, scratch.starts);
+}
+
+void DrivingPomdp::move_vehicle_all_actions(State* next, StepOutcome* out, double vehicle_normal,
+                                            const std::vector<sim::Vec2>& starts) const {
   // The pedestrians end where they do under every action: their half of the observation once.
   const std::uint64_t crowd = crowd_observation(next[0]);
   for (int a = num_actions() - 1; a >= 0; --a) {
     if (a > 0) next[a] = next[0];
-    out[a] = move_vehicle(next[a], vehicle_normal, a, scratch.starts);
+    out[a] = move_vehicle(next[a], vehicle_normal, a, starts);
     out[a].observation = observation(next[a], crowd);
   }
 }
@@ -324,12 +329,7 @@ void DrivingPomdp::step_actions_after(const State& s, std::uint64_t random, cons
   scratch.starts.resize(n);
   for (std::size_t i = 0; i < n; ++i) scratch.starts[i] = s.pedestrians[i].position;
   const double vehicle_normal = scratch.noise.get(random, n).vehicle;
-  const std::uint64_t crowd = crowd_observation(next[0]);
-  for (int a = num_actions() - 1; a >= 0; --a) {
-    if (a > 0) next[a] = next[0];
-    out[a] = move_vehicle(next[a], vehicle_normal, a, scratch.starts);
-    out[a].observation = observation(next[a], crowd);
-  }
+  move_vehicle_all_actions(next, out, vehicle_normal, scratch.starts);
 }
 
 double DrivingPomdp::upper_bound(const State& s) const {

@@ -202,6 +202,10 @@ class DrivingPomdp {
   /// The reward and the end; the observation is left to the caller (rollouts need none).
   StepOutcome move_vehicle(State& s, double vehicle_normal, int action,
                            const std::vector<sim::Vec2>& starts) const;
+  /// next[0] holds the step's pedestrians and the vehicle before it: every action's vehicle half
+  /// (next[a], out[a]), the pedestrians' cells hashed once.
+  void move_vehicle_all_actions(State* next, StepOutcome* out, double vehicle_normal,
+                                const std::vector<sim::Vec2>& starts) const;
   /// The observation's pedestrian half: each position's cell, in order.
   std::uint64_t crowd_observation(const State& s) const;
   /// The observation of `s`: the vehicle's arc and speed cells, then `crowd`
