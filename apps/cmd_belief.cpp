@@ -24,6 +24,8 @@ void add_belief_commands(CLI::App& app) {
   b->add_option("--horizons", c->horizons, "Seconds since the start, comma-separated (default 1,2,4)")->delimiter(',');
   b->add_option("--model", c->model, "The planner's motion model for the model likelihood (default porca)");
   b->add_option("--sigma", c->sigma, "Likelihood spread, m/s (default 0.5)");
+  b->add_option("--sigma-floor", c->sigma_floor,
+                "The adaptive belief's spread floor for slow predictions, (0, 1] (default: pomdp-adaptive's 0.2)");
   b->add_option("--threads", c->threads, "Threads across trials (default: every core)");
   b->add_option("--set", c->set, "Scenario field FIELD=VALUE, as porca bench --set (e.g. crowd.model=social-force)");
   b->add_option("--out", *out, "Also write the JSON here");

@@ -62,6 +62,10 @@ struct BehaviourSamples {
   long long people = 0;
 };
 
+double adaptive_sigma_floor(const BeliefEvalConfig& c) {
+  return c.sigma_floor.value_or(planners::pomdp_fields("pomdp-adaptive").defaults().belief.sigma_floor);
+}
+
 /// A person's record over a trial: when first seen, when (if ever) the belief first gave their
 /// true behaviour P > 0.9, and whether they met the vehicle.
 struct PersonRecord {
@@ -93,6 +97,7 @@ class Observer final : public sim::Planner {
     }
     planners::BeliefParams p;
     p.sigma = c.sigma;
+    p.sigma_floor = adaptive_sigma_floor(c);
     const planners::BehaviourPriors prior;
     const double priors[] = {prior.porca, prior.social_force, prior.oblivious};
     std::vector<planners::Behaviour> behaviours;
@@ -249,6 +254,9 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   if (!(c.sigma > 0 && c.sigma <= 10)) {
     throw InputError("--sigma: value " + std::to_string(c.sigma) + " is not allowed; expected m/s in (0, 10]");
   }
+  if (c.sigma_floor && !(*c.sigma_floor > 0 && *c.sigma_floor <= 1)) {
+    throw InputError("--sigma-floor: value " + std::to_string(*c.sigma_floor) + " is not allowed; expected (0, 1]");
+  }
   if (c.threads < 0 || c.threads > 1024) {
     throw InputError("--threads " + std::to_string(c.threads) + ": expected an integer in [0, 1024]");
   }
@@ -281,6 +289,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   out["seed"] = c.seed;
   out["model"] = c.model;
   out["sigma"] = c.sigma;
+  out["sigma_floor"] = adaptive_sigma_floor(c);
   out["vehicle"] = std::string(planners::kRecordingPlanner) + " at vehicle.default_speed";
   out["likelihoods"] = nlohmann::json::array();
   const std::size_t nh = c.horizons.size();

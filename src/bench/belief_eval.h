@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,14 @@ struct BeliefEvalConfig {
   std::vector<double> horizons = {1, 2, 4};  ///< s since the trial's start, each > 0.
   std::string model = "porca";               ///< The planner's motion model (for "model").
   double sigma = 0.5;                        ///< m/s: the likelihood's spread.
+  /// (0, 1]: the adaptive belief's spread floor for slow predictions (BeliefParams::sigma_floor);
+  /// the intention beliefs keep one spread, as their planners do. Default: pomdp-adaptive's.
+  std::optional<double> sigma_floor;
   int threads = 0;                           ///< 0: every core.
   std::vector<std::string> set;              ///< Scenario fields FIELD=VALUE, as `porca bench --set`.
 };
 
-/// {"scenario", "trials", "model", "likelihoods": [{"likelihood", "horizons": [{"t", "p_true":
+/// {"scenario", "trials", "model", "sigma", "sigma_floor" (the adaptive belief's), "likelihoods": [{"likelihood", "horizons": [{"t", "p_true":
 /// {value, ci95, n}, "top1": {value, ci95, count, of}}]}], "behaviours": {...}}. Pedestrians count
 /// at a horizon when their intention then is still the one they started with.
 /// "behaviours": the adaptive POMDP's belief (pomdp-adaptive's behaviours and default priors)

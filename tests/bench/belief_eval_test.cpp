@@ -1,4 +1,6 @@
 // porca belief-eval: the intention beliefs' scores and the adaptive belief's behaviour inference.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "bench/belief_eval.h"
@@ -46,6 +48,18 @@ TEST(BeliefEval, ABadSettingIsAnInputError) {
   auto c = belief_run("porca");
   c.set = {"crowd.model=walking"};
   EXPECT_THROW(bench::evaluate_belief(c), InputError);
+  for (const double floor : {0.0, -0.1, 1.5, std::nan("")}) {
+    auto f = belief_run("porca");
+    f.sigma_floor = floor;
+    EXPECT_THROW(bench::evaluate_belief(f), InputError) << floor;
+  }
+}
+
+TEST(BeliefEval, TheAdaptiveBeliefsSpreadFloorIsThePlannersUnlessGiven) {
+  auto c = belief_run("porca");
+  EXPECT_DOUBLE_EQ(bench::evaluate_belief(c).at("sigma_floor").get<double>(), 0.2);
+  c.sigma_floor = 1.0;
+  EXPECT_DOUBLE_EQ(bench::evaluate_belief(c).at("sigma_floor").get<double>(), 1.0);
 }
 
 }  // namespace

@@ -221,8 +221,10 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   const std::string base = "run --scenario " + kScenarios + "oncoming_crowd.json --seed 3 --set simulation.time_limit=8 ";
   ASSERT_EQ(run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_social_force=0 "
                              "--param pomdp-adaptive.prior_oblivious=0 --param pomdp-adaptive.safety_brake=false --trace " + dir.file("a.json")).status, 0);
-  ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model --trace " +
-                      dir.file("p.json")).status, 0);
+  // The adaptive belief's spread shrinks for slow predictions (belief_sigma_floor 0.2): so does
+  // POMDP-PORCA's here.
+  ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model "
+                             "--param pomdp-porca.belief_sigma_floor=0.2 --trace " + dir.file("p.json")).status, 0);
   auto a = nlohmann::json::parse(read_text(dir.file("a.json")));
   const auto p = nlohmann::json::parse(read_text(dir.file("p.json")));
   ASSERT_EQ(a["steps"].size(), p["steps"].size());

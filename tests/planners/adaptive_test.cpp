@@ -1,5 +1,6 @@
 // The adaptive POMDP's parts: a belief over behaviours as well as intentions, and a crowd in which
 // each person moves by their own behaviour.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -85,6 +86,76 @@ TEST(BehaviourBelief, HowAPersonMovesNearTheVehicleTellsWhichBehaviourTheyHave) 
     for (const double p : joint) total += p;
     EXPECT_NEAR(total, 1.0, 1e-12);
     EXPECT_GT(belief.distribution(1)[1], 0.5);  // walking to goal 1 either way
+  }
+}
+
+/// A person standing 0.2 m off the path 3 m ahead of a vehicle that creeps at 0.4 m/s, moved by
+/// PORCA with the "stop" intention: they step aside, slowly. Observations at 3 Hz for `seconds`;
+/// `fastest` gets the person's highest speed.
+std::vector<sim::Observation> step_aside_observations(const models::MotionModel& porca, const sim::Scenario& s,
+                                                      double seconds, double& fastest) {
+  const double dt = s.simulation.planner_period;
+  const double creep = 0.4;
+  sim::Vec2 person{3.0, 0.2};
+  sim::Vec2 velocity = sim::Vec2::Zero();
+  double vehicle_x = 0.0;
+  models::ModelWorkspace ws;
+  std::vector<sim::Observation> out;
+  fastest = 0.0;
+  for (int k = 0; k * dt <= seconds; ++k) {
+    sim::Observation obs;
+    obs.time = k * dt;
+    obs.vehicle = {{vehicle_x, 0.0}, 0.0};
+    obs.speed = creep;
+    obs.pedestrians = {{1, person, velocity, 0.3}};
+    out.push_back(obs);
+    models::Agent a;
+    a.position = person;
+    a.velocity = velocity;
+    a.radius = 0.3;
+    const models::VehicleAgent va = sim::vehicle_agent(s.vehicle, obs.vehicle, creep);
+    std::vector<models::Agent> agents = {a};
+    std::vector<models::AgentUpdate> updates(1);
+    porca.compute(models::CrowdView{agents, nullptr, {&va, 1}}, dt, updates, ws);
+    velocity = updates[0].velocity;
+    fastest = std::max(fastest, velocity.norm());
+    person += velocity * dt;
+    vehicle_x += creep * dt;
+  }
+  return out;
+}
+
+TEST(BehaviourBelief, ASlowStepAsideTellsAYieldingPersonWhenTheSpreadShrinksForSlowPredictions) {
+  // Against a spread fit for walkers (0.5 m/s), stepping aside at a fraction of walking speed is
+  // hardly evidence; with the spread scaled by the predicted speed (floor 0.2, pomdp-adaptive's)
+  // it is: the person who yields is told from the one who stands whatever comes.
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  double fastest = 0.0;
+  const auto observations = step_aside_observations(*porca, c.scenario, 4.0, fastest);
+  ASSERT_GT(fastest, 0.05) << fastest;  // they do step aside ...
+  ASSERT_LT(fastest, 0.6) << fastest;   // ... slowly
+  double p_yield[2] = {};
+  for (const double floor : {1.0, 0.2}) {
+    planners::BeliefParams params;
+    params.sigma_floor = floor;
+    planners::IntentionBelief belief(c.scenario, {{porca.get(), 0.5}, {nullptr, 0.5}}, params);
+    for (const auto& obs : observations) belief.update(obs);
+    p_yield[floor < 1.0] = belief.behaviours(1)[0];
+  }
+  EXPECT_LT(p_yield[0], 0.75) << "one spread for all: " << p_yield[0] << ", fastest " << fastest;
+  EXPECT_GT(p_yield[1], 0.95) << "spread floor 0.2: " << p_yield[1];
+  // A person who stands whatever comes keeps the oblivious hypothesis in both.
+  for (const double floor : {1.0, 0.2}) {
+    planners::BeliefParams params;
+    params.sigma_floor = floor;
+    planners::IntentionBelief belief(c.scenario, {{porca.get(), 0.5}, {nullptr, 0.5}}, params);
+    for (auto obs : observations) {
+      obs.pedestrians[0].position = {3.0, 0.2};
+      obs.pedestrians[0].velocity = sim::Vec2::Zero();
+      belief.update(obs);
+    }
+    EXPECT_GT(belief.behaviours(1)[1], 0.5) << "floor " << floor;
   }
 }
 

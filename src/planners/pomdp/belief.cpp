@@ -121,14 +121,22 @@ sim::Vec2 IntentionBelief::expected_velocity(std::size_t b, std::size_t g, int p
   return d > 1e-9 ? sim::Vec2(std::min(params_.pref_speed, d / dt) * to / d) : sim::Vec2::Zero();
 }
 
+double IntentionBelief::likelihood(const sim::Vec2& observed, const sim::Vec2& expected) const {
+  const double d2 = (observed - expected).squaredNorm();
+  if (params_.sigma_floor >= 1.0) return std::exp(-d2 / (2.0 * params_.sigma * params_.sigma));
+  // A spread that differs between hypotheses needs the 2-D normal's own 1 / sigma^2.
+  const double scale = std::clamp(expected.norm() / params_.pref_speed, params_.sigma_floor, 1.0);
+  const double sigma = params_.sigma * scale;
+  return std::exp(-d2 / (2.0 * sigma * sigma)) / (scale * scale);
+}
+
 void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int previous_index) {
   const std::size_t k = static_cast<std::size_t>(intentions());
   const std::size_t m = t.p.size();
   double total = 0.0;
   for (std::size_t h = 0; h < m; ++h) {
     const sim::Vec2 expected = expected_velocity(h / k, h % k, previous_index, t.position, dt);
-    const double like = std::exp(-(v - expected).squaredNorm() / (2.0 * params_.sigma * params_.sigma));
-    t.p[h] *= like;
+    t.p[h] *= likelihood(v, expected);
     total += t.p[h];
   }
   // The mix keeps every hypothesis alive: toward uniform intentions, and, with several behaviours,

@@ -20,7 +20,9 @@
 // each behaviour predicts with its own model (a null one: Pref-Vel, the oblivious walker), the
 // same Gaussian weighs every pair, and a new pedestrian starts from the behaviours' prior times a
 // uniform intention, and the uniform mix pulls toward that start rather than toward uniform.
-// distribution() is then the intention's marginal, behaviours() the other.
+// distribution() is then the intention's marginal, behaviours() the other. There the spread
+// shrinks for slow predictions (sigma_floor): what tells a person who yields from one who does not
+// is a step aside at a tenth of walking speed, which a spread fit for walkers would not notice.
 #pragma once
 
 #include <unordered_map>
@@ -37,6 +39,13 @@ enum class Likelihood { kPrefVel, kModel };
 struct BeliefParams {
   double pref_speed = 1.2;     ///< m/s: the walking speed an intention predicts (the paper's).
   double sigma = 0.5;          ///< m/s, > 0: spread of observed velocities around the prediction.
+  /// (0, 1]: the spread around a prediction of speed u is sigma x clamp(u / pref_speed, floor, 1),
+  /// the shape of the POMDP's own position noise (DrivingPomdpParams::pedestrian_noise, whose floor
+  /// is a fifth): a person predicted to stand is expected to stand still, one predicted to walk
+  /// may walk faster or slower. 1 (the intention planners'): the same sigma for every prediction.
+  /// Small: a person stepping aside at 0.1 m/s is strong evidence against standing; too small
+  /// and a model's small errors about slow people count as much as a wrong intention.
+  double sigma_floor = 1.0;
   double uniform_mix = 0.01;   ///< [0, 1): weight of the uniform term after each update.
   double forget_after = 2.0;   ///< s: tracks unseen this long are dropped.
   Likelihood likelihood = Likelihood::kPrefVel;
@@ -83,6 +92,8 @@ class IntentionBelief {
   /// Per pedestrian of the previous observation, behaviour and intention: the velocity the
   /// behaviour's model predicts (model_velocity_[(behaviour * intentions + intention) * n + index]).
   void predict_with_model(double dt);
+  /// The Gaussian weight of an observed velocity under a prediction (up to a common factor).
+  double likelihood(const sim::Vec2& observed, const sim::Vec2& expected) const;
   void multiply(Track& t, const sim::Vec2& observed_velocity, double dt, int previous_index);
 
   /// The prediction of intention `g` under behaviour `b` for a pedestrian (its index in the

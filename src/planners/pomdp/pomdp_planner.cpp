@@ -100,6 +100,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
           .infinity_allowed(),
       F::number("belief_sigma", "m/s", above(0.0, 10.0), [](auto& c) -> auto& { return c.belief.sigma; },
                 "spread of observed velocities around an intention's prediction"),
+      F::number("belief_sigma_floor", "", above(0.0, 1.0), [](auto& c) -> auto& { return c.belief.sigma_floor; },
+                "the spread around a prediction of speed u is belief_sigma x clamp(u / 1.2 m/s, this, 1): below 1 a "
+                "person predicted to stand is expected to stand still (1: one spread for all)"),
       F::choice("belief_likelihood", {"pref-vel", "model"},
                 [](const PomdpConfig& c) {
                   return std::string(c.belief.likelihood == Likelihood::kModel ? "model" : "pref-vel");
@@ -127,7 +130,11 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   fields.push_back(F::flag("safety_brake", &PomdpConfig::safety_brake,
                            "replace an action under which a sampled behaviour collides within one period by DECELERATE "
                            "when that collides less (counted as safety_overrides)"));
-  return core::FieldTable<PomdpConfig>(pomdp_defaults(default_model), std::move(fields));
+  // Telling who yields from who does not rests on slow steps aside (docs/PLANNERS.md): the
+  // belief's spread shrinks for slow predictions as the POMDP's position noise does (to a fifth).
+  PomdpConfig defaults = pomdp_defaults(default_model);
+  defaults.belief.sigma_floor = 0.2;
+  return core::FieldTable<PomdpConfig>(defaults, std::move(fields));
 }
 
 /// A wall-clock search needs a positive budget.
