@@ -6,12 +6,17 @@
 # citr/*/*_traj_ped_filtered.csv (the VCI data sets, docs/IMPORT.md says where to get them).
 # Everything runs with --resume into runs/robustness/: an interrupted run continues. At the end
 # scripts/make_robustness.py writes results/robustness/ and the tables of docs/ROBUSTNESS.md.
+# ROBUSTNESS_PLANNERS (default: paper, the five) and ROBUSTNESS_TAG (a prefix of every run
+# directory, default none) run other planners into their own directories beside these:
+# scripts/robustness_adaptive.sh is the adaptive planner's run (docs/PROTOCOL_ADAPTIVE.md).
 set -euo pipefail
 resume() { [ -f "$1/manifest.json" ] && echo --resume || true; }  # continue a started run
 data=${1:?usage: scripts/robustness.sh DATA_DIR [PORCA_BINARY]}
 porca=${2:-build/release/apps/porca}
 runs=runs/robustness
 trials=${ROBUSTNESS_TRIALS:-300}  # docs/PROTOCOL.md, section 7
+planners=${ROBUSTNESS_PLANNERS:-paper}
+tag=${ROBUSTNESS_TAG:-}
 
 # 1. The three scenarios with the world's crowd swapped (the planners' models stay as they are),
 # the matched-model control (POMDP-PORCA told the world's model), and the social force crowd in
@@ -19,14 +24,18 @@ trials=${ROBUSTNESS_TRIALS:-300}  # docs/PROTOCOL.md, section 7
 # artefact of the 1/3 s step. ROBUSTNESS_CLIPS_ONLY=1 skips this part.
 if [ -z "${ROBUSTNESS_CLIPS_ONLY:-}" ]; then
   for model in porca orca social-force; do
-    "$porca" bench --trials "$trials" --set crowd.model="$model" --out "$runs/$model" $(resume "$runs/$model")
+    out=$runs/$tag$model
+    "$porca" bench --trials "$trials" --planners "$planners" --set crowd.model="$model" --out "$out" $(resume "$out")
   done
-  for model in orca social-force; do
-    "$porca" bench --trials "$trials" --set crowd.model="$model" --planners pomdp-porca \
-      --param pomdp-porca.motion_model="$model" --out "$runs/matched_$model" $(resume "$runs/matched_$model")
-  done
-  "$porca" bench --trials "$trials" --set crowd.model=social-force --set simulation.substeps=3 \
-    --out "$runs/social-force_substeps3" $(resume "$runs/social-force_substeps3")
+  if [ -z "$tag" ]; then  # the oracle is POMDP-PORCA's: once, with the paper's planners
+    for model in orca social-force; do
+      "$porca" bench --trials "$trials" --set crowd.model="$model" --planners pomdp-porca \
+        --param pomdp-porca.motion_model="$model" --out "$runs/matched_$model" $(resume "$runs/matched_$model")
+    done
+  fi
+  out=$runs/${tag}social-force_substeps3
+  "$porca" bench --trials "$trials" --planners "$planners" --set crowd.model=social-force \
+    --set simulation.substeps=3 --out "$out" $(resume "$out")
 fi
 
 # 2. Every DUT and CITR clip, replayed and reactive (social force, then PORCA).
@@ -43,18 +52,18 @@ import_all() {  # CROWD MODEL DIR
 bench_clips() {  # DIR SET TRIALS OUT
   local list
   list=$(ls "$1"/"$2"_*.json | paste -sd, -)
-  "$porca" bench --scenarios "$list" --trials "$3" --out "$4" $(resume "$4")
+  "$porca" bench --scenarios "$list" --planners "$planners" --trials "$3" --out "$4" $(resume "$4")
 }
 import_all replay porca "$runs/clips/replay"
 import_all reactive social-force "$runs/clips/reactive-social-force"
 import_all reactive porca "$runs/clips/reactive-porca"
 # Replay is deterministic: one trial per clip (its planner seed). Reactive crowds are random:
 # enough trials per clip that each data set has >= 100 per planner (17 DUT, 26 CITR clips).
-bench_clips "$runs/clips/replay" dut 1 "$runs/replay_dut"
-bench_clips "$runs/clips/replay" citr 1 "$runs/replay_citr"
+bench_clips "$runs/clips/replay" dut 1 "$runs/${tag}replay_dut"
+bench_clips "$runs/clips/replay" citr 1 "$runs/${tag}replay_citr"
 for crowd in reactive-social-force reactive-porca; do
-  bench_clips "$runs/clips/$crowd" dut 6 "$runs/${crowd}_dut"
-  bench_clips "$runs/clips/$crowd" citr 4 "$runs/${crowd}_citr"
+  bench_clips "$runs/clips/$crowd" dut 6 "$runs/${tag}${crowd}_dut"
+  bench_clips "$runs/clips/$crowd" citr 4 "$runs/${tag}${crowd}_citr"
 done
 
 [ -n "${ROBUSTNESS_CLIPS_ONLY:-}" ] || python3 scripts/make_robustness.py "$runs" results/robustness \

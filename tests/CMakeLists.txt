@@ -73,6 +73,10 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME Layering.NoIncludeBackEdges
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 
+# The robustness page's judge of the adaptive planner's targets, on made-up runs (Python, no deps).
+add_test(NAME Scripts.MakeRobustnessJudgesTheAdaptiveTargets
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_robustness_test.py)
+
 # The world's contact counter against an independent replay of its traces (Python, no deps).
 add_test(NAME TraceReplay.ContactsAgreeWithAnIndependentReplay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/trace_replay_test.sh $<TARGET_FILE:porca>)

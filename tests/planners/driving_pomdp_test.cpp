@@ -280,6 +280,35 @@ TEST(DrivingPomdp, PedestrianNoiseIsTheStreamsNormalsYThenX) {
   }
 }
 
+TEST(DrivingPomdp, ThePedestrianNoiseFloorIsWhatAPersonStandingStillDrifts) {
+  // A person with the stop intention far from the vehicle stands (Pref-Vel); the noise moves them
+  // by pedestrian_noise x pedestrian_noise_floor x the stream's normals, and not at all at 0.
+  const sim::Scenario s = one_standing_scene();
+  const auto model = sim::make_model("pref-vel", s.crowd.params);
+  const sim::Path path({{0, 0}, {16, 0}});
+  for (const double floor : {0.2, 0.05, 0.0}) {
+    planners::DrivingPomdpParams params;
+    params.pedestrian_noise = 0.1;
+    params.pedestrian_noise_floor = floor;
+    const planners::DrivingPomdp pomdp(s, *model, path, params);
+    planners::DrivingPomdp::State st;
+    const sim::Vec2 spot{10.0, 5.0};
+    st.pedestrians = {{spot, {0, 0}, 1.0, 0.3, static_cast<int>(s.goals.size())}};
+    for (const std::uint64_t random : {5ULL, 77ULL}) {
+      planners::DrivingPomdp::Scratch scratch;
+      auto next = st;
+      pomdp.step(next, random, 1, scratch);
+      Rng crowd(derive_seed(random, 2));
+      const double first = crowd.normal(), second = crowd.normal();
+      EXPECT_NEAR(next.pedestrians[0].position.x() - spot.x(), 0.1 * floor * second, 1e-12) << floor;
+      EXPECT_NEAR(next.pedestrians[0].position.y() - spot.y(), 0.1 * floor * first, 1e-12) << floor;
+      if (floor == 0.0) {
+        EXPECT_EQ(next.pedestrians[0].position, spot);
+      }
+    }
+  }
+}
+
 TEST(DrivingPomdp, AVehicleToldToStandStandsUnlessTheNoiseIsAdditive) {
   json j = corridor_json(json::parse(R"({"pedestrians": [{"position": [10, 5], "intention": "stop"}]})"));
   j["vehicle"]["control_noise"] = 0.05;

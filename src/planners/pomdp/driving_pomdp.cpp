@@ -211,7 +211,7 @@ void DrivingPomdp::move_pedestrians(State& s, std::span<const double> normals, S
     if (params_.pedestrian_noise > 0) {
       // Walkers are less predictable than people standing still.
       const double sigma = params_.pedestrian_noise *
-                           std::max(0.2, std::min(1.0, p.velocity.norm() / params_.pref_speed));
+                           std::max(params_.pedestrian_noise_floor, std::min(1.0, p.velocity.norm() / params_.pref_speed));
       // y takes the first of the pair: the order the draws had when they were made in place
       // (GCC evaluated Vec2(normal(), normal())'s arguments right to left), kept for the numbers.
       p.position += sim::Vec2(0.0 + sigma * normals[2 * i + 1], 0.0 + sigma * normals[2 * i]);

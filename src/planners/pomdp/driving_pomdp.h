@@ -42,8 +42,14 @@ struct DrivingPomdpParams {
   double range = 10.0;            ///< m: pedestrians farther from the vehicle are left out.
   double pref_speed = 1.2;        ///< m/s: walking speed toward an intention (the paper's).
   /// m, >= 0: std. dev. of position noise per step for a pedestrian at the preferred speed;
-  /// scaled by speed / pref_speed, but never below a fifth (people standing still shift too).
+  /// scaled by speed / pref_speed, but never below pedestrian_noise_floor of it.
   double pedestrian_noise = 0.1;
+  /// [0, 1]: that fraction, the least noise anyone gets: a person standing still drifts by
+  /// pedestrian_noise x this per step, a random walk (nothing in the model pulls them back to
+  /// their spot). 0.2 (the paper planners'): 2 cm per 1/3 s, which PORCA people undo by avoiding
+  /// the vehicle, but a person who ignores it (pomdp-adaptive's oblivious) walks into a vehicle
+  /// that passes them closer than a few of those steps. Small: standing people stand.
+  double pedestrian_noise_floor = 0.2;
   double observation_cell = 1.0;  ///< m, > 0: cells of the observation hash.
   double collision_reward = -1000.0;  ///< x (v^2 + 0.5).
   /// m/s, [0, 1]: inside the POMDP a contact is a collision (R_col, terminal) only while the
