@@ -14,6 +14,7 @@
 #include "core/stats.h"
 #include "planners/const_speed.h"
 #include "planners/registry.h"
+#include "planners/pomdp/behaviours.h"
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/pomdp_planner.h"
 #include "planners/trial_setup.h"
@@ -40,25 +41,23 @@ struct Samples {
   long long top1 = 0;
 };
 
-/// The adaptive POMDP's behaviours, in its order (planners/pomdp/pomdp_planner.cpp).
-constexpr const char* kBehaviours[] = {"porca", "social-force", "oblivious"};
-constexpr std::size_t kBehaviourCount = std::size(kBehaviours);
 /// m: a person who came this close to the vehicle's centre has met it.
 constexpr double kMetVehicle = 3.0;
 
-/// The world's crowd model as one of kBehaviours, or -1 when it is none of them.
-int behaviour_of(const std::string& model) {
-  if (model == "porca") return 0;
-  if (model == "social-force") return 1;
-  if (model == "pref-vel" || model == "const-vel") return 2;
-  return -1;
+/// The world's crowd model as one of the behaviours `names` (the adaptive planner's, in its
+/// order, planners/pomdp/behaviours.h), or -1 when it is none of them: Pref-Vel and Const-Vel
+/// people are oblivious.
+int behaviour_of(const std::string& model, const std::vector<std::string>& names) {
+  const std::string as = model == "pref-vel" || model == "const-vel" ? "oblivious" : model;
+  const auto it = std::find(names.begin(), names.end(), as);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
 /// Per horizon: the probability of each person's true behaviour, and how many were classified
 /// as each behaviour.
 struct BehaviourSamples {
   std::vector<double> p_true;
-  std::array<long long, kBehaviourCount> classified{};
+  std::vector<long long> classified;  ///< Per behaviour.
   long long people = 0;
 };
 
@@ -86,9 +85,9 @@ struct TrialSamples {
 class Observer final : public sim::Planner {
  public:
   Observer(const sim::Scenario& s, const models::MotionModel& model,
-           const std::vector<std::unique_ptr<models::MotionModel>>& behaviour_models, const BeliefEvalConfig& c)
+           const planners::BehaviourSet& behaviour_set, const BeliefEvalConfig& c)
       : drive_(s.vehicle.default_speed), horizons_(c.horizons), stop_(static_cast<int>(s.goals.size())),
-        world_behaviour_(behaviour_of(s.crowd.model)) {
+        world_behaviour_(behaviour_of(s.crowd.model, behaviour_set.names)) {
     for (const auto l : kLikelihoods) {
       planners::BeliefParams p;
       p.sigma = c.sigma;
@@ -99,12 +98,14 @@ class Observer final : public sim::Planner {
     p.sigma = c.sigma;
     p.sigma_floor = adaptive_sigma_floor(c);
     const planners::BehaviourPriors prior;
-    const double priors[] = {prior.porca, prior.social_force, prior.oblivious};
     std::vector<planners::Behaviour> behaviours;
-    for (std::size_t b = 0; b < kBehaviourCount; ++b) behaviours.push_back({behaviour_models[b].get(), priors[b]});
+    for (std::size_t b = 0; b < behaviour_set.models.size(); ++b) {
+      behaviours.push_back({behaviour_set.models[b].get(), behaviour_set.priors[b]});
+    }
     behaviour_belief_.emplace(s, std::move(behaviours), p);
     out_.intentions.resize(beliefs_.size() * horizons_.size());
     out_.behaviours.resize(horizons_.size());
+    for (auto& h : out_.behaviours) h.classified.assign(behaviour_set.names.size(), 0);
   }
   std::string_view name() const override { return "belief-observer"; }
 
@@ -214,24 +215,27 @@ nlohmann::json reach_json(const std::vector<TrialSamples>& trials, bool met_only
   return {{"reached", rate_json(reached, people)}, {"seconds", mean_json(seconds)}, {"seconds_median", median}};
 }
 
-nlohmann::json behaviours_json(const sim::Scenario& scenario, const std::vector<TrialSamples>& trials,
-                               const std::vector<double>& horizons) {
-  const int truth = behaviour_of(scenario.crowd.model);
-  const planners::BehaviourPriors prior;
-  nlohmann::json out = {{"truth", truth >= 0 ? nlohmann::json(kBehaviours[truth]) : nlohmann::json(nullptr)},
+nlohmann::json behaviours_json(const sim::Scenario& scenario, const planners::BehaviourSet& set,
+                               const std::vector<TrialSamples>& trials, const std::vector<double>& horizons) {
+  const auto& names = set.names;
+  const int truth = behaviour_of(scenario.crowd.model, names);
+  nlohmann::json prior_json;
+  for (std::size_t b = 0; b < names.size(); ++b) prior_json[names[b]] = set.priors[b];
+  nlohmann::json out = {{"truth", truth >= 0 ? nlohmann::json(names[static_cast<std::size_t>(truth)]) : nlohmann::json(nullptr)},
                         {"world_model", scenario.crowd.model},
-                        {"prior", {{"porca", prior.porca}, {"social-force", prior.social_force}, {"oblivious", prior.oblivious}}},
+                        {"prior", prior_json},
                         {"horizons", nlohmann::json::array()}};
   for (std::size_t h = 0; h < horizons.size(); ++h) {
     BehaviourSamples all;
+    all.classified.assign(names.size(), 0);
     for (const auto& t : trials) {  // trial order: the same at any thread count
       const auto& s = t.behaviours[h];
       all.p_true.insert(all.p_true.end(), s.p_true.begin(), s.p_true.end());
-      for (std::size_t b = 0; b < kBehaviourCount; ++b) all.classified[b] += s.classified[b];
+      for (std::size_t b = 0; b < names.size(); ++b) all.classified[b] += s.classified[b];
       all.people += s.people;
     }
     nlohmann::json classified;
-    for (std::size_t b = 0; b < kBehaviourCount; ++b) classified[kBehaviours[b]] = rate_json(all.classified[b], all.people);
+    for (std::size_t b = 0; b < names.size(); ++b) classified[names[b]] = rate_json(all.classified[b], all.people);
     out["horizons"].push_back({{"t", horizons[h]}, {"p_true", mean_json(all.p_true)}, {"classified", classified}});
   }
   out["reach_p90"] = {{"everyone", reach_json(trials, false)}, {"met_vehicle", reach_json(trials, true)},
@@ -265,17 +269,16 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario), settings);
   const sim::Scenario& scenario = *compiled;
   const auto model = sim::make_model(c.model, scenario.crowd.params, "--model");
-  std::vector<std::unique_ptr<models::MotionModel>> behaviour_models;
-  behaviour_models.push_back(sim::make_model("porca", scenario.crowd.params, scenario.file, "/crowd/params"));
-  behaviour_models.push_back(sim::make_model("social-force", scenario.crowd.params, scenario.file, "/crowd/params"));
-  behaviour_models.push_back(nullptr);  // oblivious
+  // The adaptive planner's behaviours at its default priors (those with a prior of 0 left out).
+  const planners::BehaviourSet behaviour_set =
+      planners::make_behaviours(planners::pomdp_fields("pomdp-adaptive").defaults().behaviours, scenario);
   const planners::ScenarioContext context(compiled);
 
   std::vector<TrialSamples> per_trial(static_cast<std::size_t>(c.trials));
   const int threads = c.threads > 0 ? c.threads : omp_get_max_threads();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (long long t = 0; t < c.trials; ++t) {
-    Observer observer(scenario, *model, behaviour_models, c);
+    Observer observer(scenario, *model, behaviour_set, c);
     sim::TrialOptions options;
     options.on_step = [&observer](const sim::World& w) { observer.see_truth(w); };
     const std::uint64_t seed = trial_seed(c.seed, scenario.name, static_cast<std::uint64_t>(t));
@@ -313,7 +316,7 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
     }
     out["likelihoods"].push_back(row);
   }
-  out["behaviours"] = behaviours_json(scenario, per_trial, c.horizons);
+  out["behaviours"] = behaviours_json(scenario, behaviour_set, per_trial, c.horizons);
   return out;
 }
 

@@ -27,7 +27,8 @@ TEST(BeliefEval, TheBehaviourOfTheWorldsCrowdIsTheTruthTheAdaptiveBeliefIsScored
     ASSERT_EQ(b.at("horizons").size(), 2u);
     for (const auto& h : b.at("horizons")) {
       double share = 0.0;
-      for (const char* k : {"porca", "social-force", "oblivious"}) share += h.at("classified").at(k).at("value").get<double>();
+      ASSERT_EQ(h.at("classified").size(), 3u);  // the planner's default behaviours
+      for (const auto& [k, v] : h.at("classified").items()) share += v.at("value").get<double>();
       EXPECT_NEAR(share, 1.0, 1e-12);  // everyone is classified as exactly one behaviour
       const double p = h.at("p_true").at("value").get<double>();
       EXPECT_GT(p, 0.0);

@@ -220,11 +220,13 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   TempDir dir;
   const std::string base = "run --scenario " + kScenarios + "oncoming_crowd.json --seed 3 --set simulation.time_limit=8 ";
   ASSERT_EQ(run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_social_force=0 "
-                             "--param pomdp-adaptive.prior_oblivious=0 --param pomdp-adaptive.safety_brake=false --trace " + dir.file("a.json")).status, 0);
-  // The adaptive belief's spread shrinks for slow predictions (belief_sigma_floor 0.2): so does
-  // POMDP-PORCA's here.
+                             "--param pomdp-adaptive.prior_oblivious=0 --param pomdp-adaptive.prior_vehicle_blind=0 "
+                             "--param pomdp-adaptive.safety_brake=false --trace " + dir.file("a.json")).status, 0);
+  // The adaptive planner's own defaults (the belief's spread shrinks for slow predictions, the
+  // leaf resumes full speed): POMDP-PORCA's here too.
   ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model "
-                             "--param pomdp-porca.belief_sigma_floor=0.2 --trace " + dir.file("p.json")).status, 0);
+                             "--param pomdp-porca.belief_sigma_floor=0.2 --param pomdp-porca.leaf_value=resume "
+                             "--trace " + dir.file("p.json")).status, 0);
   auto a = nlohmann::json::parse(read_text(dir.file("a.json")));
   const auto p = nlohmann::json::parse(read_text(dir.file("p.json")));
   ASSERT_EQ(a["steps"].size(), p["steps"].size());
@@ -241,11 +243,11 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   }
   EXPECT_GT(traced, 10);
   EXPECT_EQ(a["steps"], p["steps"]);
-  // With all three, a run reports its belief in each behaviour.
-  const auto r = run_porca(base + "--planner pomdp-adaptive");
+  // With every behaviour, a run reports its belief in each.
+  const auto r = run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_vehicle_blind=0.125");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto stats = nlohmann::json::parse(r.out)["planner_stats"];
-  for (const char* k : {"p_porca", "p_social_force", "p_oblivious"}) EXPECT_TRUE(stats.contains(k)) << stats.dump();
+  for (const char* k : {"p_porca", "p_social_force", "p_oblivious", "p_vehicle_blind"}) EXPECT_TRUE(stats.contains(k)) << stats.dump();
   // The safety brake: every override is a DECELERATE, and the statistic counts them.
   const auto braked = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --seed 1 --planner pomdp-adaptive "
                                 "--set simulation.time_limit=14 --trace " + dir.file("s.json"));
@@ -264,7 +266,8 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   const auto result = nlohmann::json::parse(braked.out);
   EXPECT_NEAR(result["planner_stats"]["safety_overrides"].get<double>() * result["decisions"].get<double>(), overrides, 1e-6);
   const auto bad = run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_porca=0 "
-                                    "--param pomdp-adaptive.prior_social_force=0 --param pomdp-adaptive.prior_oblivious=0");
+                                    "--param pomdp-adaptive.prior_social_force=0 --param pomdp-adaptive.prior_oblivious=0 "
+                                    "--param pomdp-adaptive.prior_vehicle_blind=0");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("at least one > 0"), std::string::npos) << bad.err;
 }

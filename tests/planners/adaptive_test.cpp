@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "models/preferred_velocity.h"
+#include "planners/pomdp/behaviours.h"
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/driving_pomdp.h"
 #include "sim/model_spec.h"
@@ -157,6 +158,50 @@ TEST(BehaviourBelief, ASlowStepAsideTellsAYieldingPersonWhenTheSpreadShrinksForS
     }
     EXPECT_GT(belief.behaviours(1)[1], 0.5) << "floor " << floor;
   }
+}
+
+TEST(VehicleBlind, APersonAvoidsThePeopleButNotTheVehicle) {
+  // PORCA with our vehicle taken out of the view, bit for bit; and the vehicle matters here.
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  const planners::VehicleBlind blind(sim::make_model("porca", c.scenario.crowd.params));
+  std::vector<models::Agent> agents(2);
+  agents[0].position = c.person;
+  agents[0].pref_velocity = {0.0, 1.2};
+  agents[1].position = c.person + sim::Vec2(0.8, 0.6);
+  agents[1].pref_velocity = {-1.2, 0.0};
+  for (auto& a : agents) a.radius = 0.3;
+  // The vehicle standing 1.5 m ahead of the person, across their way.
+  const models::VehicleAgent va = sim::vehicle_agent(c.scenario.vehicle, {c.person + sim::Vec2(0.0, 1.5), 0.0}, 0.0);
+  const double dt = c.scenario.simulation.planner_period;
+  models::ModelWorkspace ws;
+  std::vector<models::AgentUpdate> seen(2), unseen(2), by_blind(2);
+  porca->compute(models::CrowdView{agents, nullptr, {&va, 1}}, dt, seen, ws);
+  porca->compute(models::CrowdView{agents, nullptr, {}}, dt, unseen, ws);
+  blind.compute(models::CrowdView{agents, nullptr, {&va, 1}}, dt, by_blind, ws);
+  for (std::size_t i = 0; i < agents.size(); ++i) EXPECT_EQ(by_blind[i].velocity, unseen[i].velocity) << i;
+  EXPECT_NE(seen[0].velocity, unseen[0].velocity);  // the vehicle is in their way
+  EXPECT_NE(unseen[0].velocity, agents[0].pref_velocity);  // and so is the other person
+  EXPECT_EQ(blind.name(), "vehicle-blind");
+}
+
+TEST(BehaviourBelief, TheShippedBehavioursAreInTheirFixedOrderAndAPriorOfZeroLeavesOneOut) {
+  const Crossing c;
+  planners::BehaviourPriors priors;
+  EXPECT_EQ(planners::make_behaviours(priors, c.scenario).names,
+            (std::vector<std::string>{"porca", "social-force", "oblivious"}));  // the default leaves one out
+  priors.vehicle_blind = 0.125;
+  auto set = planners::make_behaviours(priors, c.scenario);
+  EXPECT_EQ(set.names, planners::behaviour_names());
+  ASSERT_EQ(set.models.size(), 4u);
+  EXPECT_EQ(set.models[0]->name(), "porca");
+  EXPECT_EQ(set.models[1]->name(), "social-force");
+  EXPECT_EQ(set.models[2], nullptr);  // oblivious
+  EXPECT_EQ(set.models[3]->name(), "vehicle-blind");
+  priors.social_force = 0.0;
+  set = planners::make_behaviours(priors, c.scenario);
+  EXPECT_EQ(set.names, (std::vector<std::string>{"porca", "oblivious", "vehicle-blind"}));
+  EXPECT_EQ(set.priors, (std::vector<double>{0.5, 0.25, 0.125}));
 }
 
 TEST(BehaviourBelief, WithoutEvidenceTheBehavioursStayAtThePrior) {

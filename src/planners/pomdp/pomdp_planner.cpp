@@ -130,6 +130,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                              "prior weight of a person pushed by social forces"));
   fields.push_back(F::number("prior_oblivious", "", in(0.0, 1.0), [](auto& c) -> auto& { return c.behaviours.oblivious; },
                              "prior weight of a person who ignores the vehicle and the others (Pref-Vel)"));
+  fields.push_back(F::number("prior_vehicle_blind", "", in(0.0, 1.0),
+                             [](auto& c) -> auto& { return c.behaviours.vehicle_blind; },
+                             "prior weight of a person who avoids the others but not the vehicle (PORCA, the vehicle unseen)"));
   fields.push_back(F::flag("safety_brake", &PomdpConfig::safety_brake,
                            "replace an action under which a sampled behaviour collides within one period by DECELERATE "
                            "when that collides less (counted as safety_overrides)"));
@@ -137,6 +140,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   // belief's spread shrinks for slow predictions as the POMDP's position noise does (to a fifth).
   PomdpConfig defaults = pomdp_defaults(default_model);
   defaults.belief.sigma_floor = 0.2;
+  // Keep-speed charges a rollout that ends braking beside standing people that slow speed to the
+  // goal, and the exact planner freezes there (docs/SENSITIVITY.md, cell leaf_resume).
+  defaults.pomdp.leaf = DrivingPomdpParams::LeafValue::kResume;
   return core::FieldTable<PomdpConfig>(defaults, std::move(fields));
 }
 
@@ -172,30 +178,20 @@ const core::FieldTable<PomdpConfig>& pomdp_fields(const std::string& planner) {
 
 const PlannerSpec& pomdp_adaptive_spec() {
   static const PlannerSpec spec = make_planner_spec<PomdpConfig>(
-      "pomdp-adaptive", "DESPOT on a POMDP whose belief tracks each person's behaviour (PORCA, social force, oblivious) "
-                        "as well as intention",
+      "pomdp-adaptive", "DESPOT on a POMDP whose belief tracks each person's behaviour (PORCA, social force, oblivious, "
+                        "vehicle-blind) as well as intention",
       pomdp_fields("pomdp-adaptive"),
       [](const PomdpConfig& c, const ScenarioContext& context) {
-        const auto& sc = context.scenario();
-        std::vector<std::unique_ptr<models::MotionModel>> models;
-        std::vector<double> priors;
-        const auto add = [&](double prior, const char* model) {
-          if (prior <= 0.0) return;
-          models.push_back(model ? sim::make_model(model, sc.crowd.params, sc.file, "/crowd/params") : nullptr);
-          priors.push_back(prior);
-        };
-        add(c.behaviours.porca, "porca");
-        add(c.behaviours.social_force, "social-force");
-        add(c.behaviours.oblivious, nullptr);
-        return std::make_unique<PomdpPlanner>("pomdp-adaptive", context.shared_scenario(), std::move(models), priors,
-                                              c.despot, c.pomdp, c.belief, c.safety_brake);
+        BehaviourSet set = make_behaviours(c.behaviours, context.scenario());
+        return std::make_unique<PomdpPlanner>("pomdp-adaptive", context.shared_scenario(), std::move(set.models),
+                                              set.priors, c.despot, c.pomdp, c.belief, c.safety_brake);
       },
       [](const PomdpConfig& c, const std::string& planner) {
         check_budget(c, planner);
         const auto& b = c.behaviours;
-        if (!(b.porca > 0.0 || b.social_force > 0.0 || b.oblivious > 0.0)) {
-          throw InputError("--param " + planner + ".prior_porca, prior_social_force, prior_oblivious: all are 0 "
-                           "(allowed: [0, 1] each, at least one > 0)");
+        if (!(b.porca > 0.0 || b.social_force > 0.0 || b.oblivious > 0.0 || b.vehicle_blind > 0.0)) {
+          throw InputError("--param " + planner + ".prior_porca, prior_social_force, prior_oblivious, "
+                           "prior_vehicle_blind: all are 0 (allowed: [0, 1] each, at least one > 0)");
         }
       });
   return spec;
@@ -230,6 +226,7 @@ const char* behaviour_stat(const models::MotionModel* m) {
   if (m == nullptr) return "p_oblivious";
   if (m->name() == "porca") return "p_porca";
   if (m->name() == "social-force") return "p_social_force";
+  if (m->name() == "vehicle-blind") return "p_vehicle_blind";
   return "p_other";
 }
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "models/motion_model.h"
+#include "planners/pomdp/behaviours.h"
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/driving_pomdp.h"
@@ -22,12 +23,6 @@ namespace porca::planners {
 /// likelihood). Trade-off: weight on the non-yielding behaviours makes the planner wait for
 /// people who would have given way (slower in a PORCA crowd); too little leaves it believing
 /// that a walker who does not yield will, until the walker has shown it.
-struct BehaviourPriors {
-  double porca = 0.5;         ///< Yields to the vehicle and to others (PORCA, the paper's model).
-  double social_force = 0.25; ///< Pushed by forces from the vehicle and others (docs/MODELS.md).
-  double oblivious = 0.25;    ///< Ignores the vehicle and the others (Pref-Vel toward its goal).
-};
-
 /// Everything the POMDP planners read: the search, the model, the belief.
 struct PomdpConfig {
   DespotParams despot;
