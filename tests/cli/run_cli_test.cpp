@@ -223,10 +223,10 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
                              "--param pomdp-adaptive.prior_oblivious=0 --param pomdp-adaptive.prior_vehicle_blind=0 "
                              "--param pomdp-adaptive.safety_brake=false --trace " + dir.file("a.json")).status, 0);
   // The adaptive planner's own defaults (the belief's spread shrinks for slow predictions, the
-  // leaf resumes full speed): POMDP-PORCA's here too.
+  // leaf resumes full speed, observation cells of 0.25 m): POMDP-PORCA's here too.
   ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model "
                              "--param pomdp-porca.belief_sigma_floor=0.2 --param pomdp-porca.leaf_value=resume "
-                             "--trace " + dir.file("p.json")).status, 0);
+                             "--param pomdp-porca.observation_cell=0.25 --trace " + dir.file("p.json")).status, 0);
   auto a = nlohmann::json::parse(read_text(dir.file("a.json")));
   const auto p = nlohmann::json::parse(read_text(dir.file("p.json")));
   ASSERT_EQ(a["steps"].size(), p["steps"].size());
@@ -248,23 +248,27 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   ASSERT_EQ(r.status, 0) << r.err;
   const auto stats = nlohmann::json::parse(r.out)["planner_stats"];
   for (const char* k : {"p_porca", "p_social_force", "p_oblivious", "p_vehicle_blind"}) EXPECT_TRUE(stats.contains(k)) << stats.dump();
-  // The safety brake: every override is a DECELERATE, and the statistic counts them.
-  const auto braked = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --seed 1 --planner pomdp-adaptive "
-                                "--set simulation.time_limit=14 --trace " + dir.file("s.json"));
-  ASSERT_EQ(braked.status, 0) << braked.err;
-  const auto trace = nlohmann::json::parse(read_text(dir.file("s.json")));
-  int overrides = 0, decisions = 0;
-  for (const auto& step : trace["steps"]) {
-    if (!step.contains("decision")) continue;
-    ++decisions;
-    if (step["decision"].value("safety_override", false)) {
-      ++overrides;
-      EXPECT_EQ(step["vehicle"]["action"], "DECELERATE");
+  // The safety brake: every override is a DECELERATE, and the statistic counts them. Overrides
+  // are rare (a few per trial, at a standstill), so the first of a few short oncoming trials
+  // that has one is read.
+  int overrides = 0;
+  for (int seed = 1; seed <= 8 && overrides == 0; ++seed) {
+    const auto braked = run_porca("run --scenario " + kScenarios + "oncoming_crowd.json --seed " + std::to_string(seed) +
+                                  " --planner pomdp-adaptive --set simulation.time_limit=14 --force --trace " +
+                                  dir.file("s.json"));
+    ASSERT_EQ(braked.status, 0) << braked.err;
+    const auto trace = nlohmann::json::parse(read_text(dir.file("s.json")));
+    for (const auto& step : trace["steps"]) {
+      if (step.contains("decision") && step["decision"].value("safety_override", false)) {
+        ++overrides;
+        EXPECT_EQ(step["vehicle"]["action"], "DECELERATE");
+      }
     }
+    const auto result = nlohmann::json::parse(braked.out);
+    EXPECT_NEAR(result["planner_stats"]["safety_overrides"].get<double>() * result["decisions"].get<double>(), overrides,
+                1e-6) << "seed " << seed;
   }
-  EXPECT_GT(overrides, 0);
-  const auto result = nlohmann::json::parse(braked.out);
-  EXPECT_NEAR(result["planner_stats"]["safety_overrides"].get<double>() * result["decisions"].get<double>(), overrides, 1e-6);
+  EXPECT_GT(overrides, 0) << "no override in eight short trials";
   const auto bad = run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_porca=0 "
                                     "--param pomdp-adaptive.prior_social_force=0 --param pomdp-adaptive.prior_oblivious=0 "
                                     "--param pomdp-adaptive.prior_vehicle_blind=0");

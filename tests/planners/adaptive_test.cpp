@@ -204,6 +204,35 @@ TEST(BehaviourBelief, TheShippedBehavioursAreInTheirFixedOrderAndAPriorOfZeroLea
   EXPECT_EQ(set.priors, (std::vector<double>{0.5, 0.25, 0.125}));
 }
 
+TEST(BehaviourBelief, APersonWhoSteppedAsideIsRememberedWhileTheyStand) {
+  // After the step aside, 100 s of standing beside a vehicle that stands: no evidence either way.
+  // Behaviours mix toward the prior by behaviour_mix (0.001), not by the intentions' 0.01, which
+  // would forget in half a minute what the person showed.
+  const Crossing c;
+  const auto porca = sim::make_model("porca", c.scenario.crowd.params);
+  double fastest = 0.0;
+  auto observations = step_aside_observations(*porca, c.scenario, 4.0, fastest);
+  sim::Observation last = observations.back();
+  last.speed = 0.0;
+  last.pedestrians[0].velocity = sim::Vec2::Zero();
+  for (int k = 1; k <= 300; ++k) {
+    sim::Observation o = last;
+    o.time = last.time + k / 3.0;
+    observations.push_back(o);
+  }
+  double remembered[2] = {};
+  for (const double mix : {0.001, 0.01}) {
+    planners::BeliefParams params;
+    params.sigma_floor = 0.2;
+    params.behaviour_mix = mix;
+    planners::IntentionBelief belief(c.scenario, {{porca.get(), 0.5}, {nullptr, 0.5}}, params);
+    for (const auto& obs : observations) belief.update(obs);
+    remembered[mix > 0.005] = belief.behaviours(1)[0];
+  }
+  EXPECT_GT(remembered[0], 0.9) << "behaviour_mix 0.001";
+  EXPECT_LT(remembered[1], 0.7) << "behaviour_mix 0.01";
+}
+
 TEST(BehaviourBelief, WithoutEvidenceTheBehavioursStayAtThePrior) {
   // Someone standing far from the vehicle moves the same under every behaviour: however long
   // they stand, the mix that keeps hypotheses alive pulls toward the prior, not toward uniform.

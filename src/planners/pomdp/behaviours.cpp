@@ -23,17 +23,17 @@ BehaviourSet make_behaviours(const BehaviourPriors& p, const sim::Scenario& sc) 
     return sim::make_model(name, sc.crowd.params, sc.file, "/crowd/params");
   };
   BehaviourSet set;
-  const auto add = [&set](double prior, const std::string& name, std::unique_ptr<models::MotionModel> m) {
-    if (!(prior > 0.0)) return;
-    set.models.push_back(std::move(m));
-    set.priors.push_back(prior);
-    set.names.push_back(name);
-  };
   const auto& names = behaviour_names();
-  add(p.porca, names[0], model("porca"));
-  add(p.social_force, names[1], model("social-force"));
-  add(p.oblivious, names[2], nullptr);
-  add(p.vehicle_blind, names[3], std::make_unique<VehicleBlind>(model("porca")));
+  const double priors[] = {p.porca, p.social_force, p.oblivious, p.vehicle_blind};
+  for (std::size_t b = 0; b < names.size(); ++b) {
+    if (!(priors[b] > 0.0)) continue;  // left out
+    set.models.push_back(b == 0   ? model("porca")
+                         : b == 1 ? model("social-force")
+                         : b == 2 ? nullptr  // oblivious
+                                  : std::make_unique<VehicleBlind>(model("porca")));
+    set.priors.push_back(priors[b]);
+    set.names.push_back(names[b]);
+  }
   return set;
 }
 

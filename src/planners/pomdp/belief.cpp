@@ -142,11 +142,24 @@ void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int prev
   // The mix keeps every hypothesis alive: toward uniform intentions, and, with several behaviours,
   // toward the behaviours' prior, so that evidence for none (people standing beside a vehicle that
   // stands move the same under every behaviour) leaves the belief where the prior put it.
-  const bool one = behaviours_.size() == 1;
-  for (std::size_t h = 0; h < m; ++h) {
-    const double normalised = total > 0 ? t.p[h] / total : 1.0 / static_cast<double>(m);
-    t.p[h] = one ? (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m)
-                 : (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix * initial_[h];
+  if (behaviours_.size() == 1) {
+    for (std::size_t h = 0; h < m; ++h) {
+      const double normalised = total > 0 ? t.p[h] / total : 1.0 / static_cast<double>(m);
+      t.p[h] = (1.0 - params_.uniform_mix) * normalised + params_.uniform_mix / static_cast<double>(m);
+    }
+    return;
+  }
+  // Intentions mix within each behaviour (its marginal kept); behaviours mix toward the prior by
+  // their own, smaller weight: a goal may change, a way of treating the vehicle does not.
+  for (std::size_t h = 0; h < m; ++h) t.p[h] = total > 0 ? t.p[h] / total : initial_[h];
+  for (std::size_t b = 0; b < behaviours_.size(); ++b) {
+    double marginal = 0.0;
+    for (std::size_t g = 0; g < k; ++g) marginal += t.p[b * k + g];
+    for (std::size_t g = 0; g < k; ++g) {
+      double& p = t.p[b * k + g];
+      p = (1.0 - params_.uniform_mix) * p + params_.uniform_mix * marginal / static_cast<double>(k);
+      p = (1.0 - params_.behaviour_mix) * p + params_.behaviour_mix * initial_[b * k + g];
+    }
   }
 }
 

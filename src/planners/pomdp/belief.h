@@ -19,7 +19,8 @@
 // With several behaviours (the adaptive POMDP), the belief is over pairs (behaviour, intention):
 // each behaviour predicts with its own model (a null one: Pref-Vel, the oblivious walker), the
 // same Gaussian weighs every pair, and a new pedestrian starts from the behaviours' prior times a
-// uniform intention, and the uniform mix pulls toward that start rather than toward uniform.
+// uniform intention; the uniform mix spreads the intentions within each behaviour, and a smaller
+// one (behaviour_mix) pulls the behaviours back toward their prior.
 // distribution() is then the intention's marginal, behaviours() the other. There the spread
 // shrinks for slow predictions (sigma_floor): what tells a person who yields from one who does not
 // is a step aside at a tenth of walking speed, which a spread fit for walkers would not notice.
@@ -47,6 +48,12 @@ struct BeliefParams {
   /// and a model's small errors about slow people count as much as a wrong intention.
   double sigma_floor = 1.0;
   double uniform_mix = 0.01;   ///< [0, 1): weight of the uniform term after each update.
+  /// [0, 1): with several behaviours, the weight with which each update pulls the behaviour
+  /// marginal back to its prior (uniform_mix then spreads only the intentions, within each
+  /// behaviour). A person's goal may change; how they treat a vehicle does not, so this is small:
+  /// at uniform_mix's 0.01 per 1/3 s, a person who stepped aside for the vehicle is taken for the
+  /// prior again half a minute later, and a vehicle waiting beside them waits for good.
+  double behaviour_mix = 0.001;
   double forget_after = 2.0;   ///< s: tracks unseen this long are dropped.
   Likelihood likelihood = Likelihood::kPrefVel;
 };

@@ -133,6 +133,10 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   fields.push_back(F::number("prior_vehicle_blind", "", in(0.0, 1.0),
                              [](auto& c) -> auto& { return c.behaviours.vehicle_blind; },
                              "prior weight of a person who avoids the others but not the vehicle (PORCA, the vehicle unseen)"));
+  fields.push_back(F::number("belief_behaviour_mix", "", in(0.0, 0.999),
+                             [](auto& c) -> auto& { return c.belief.behaviour_mix; },
+                             "per update, the weight pulling each person's behaviour back to the prior (their goal's "
+                             "mix is the intention planners' 0.01): small, as a way of treating the vehicle persists"));
   fields.push_back(F::flag("safety_brake", &PomdpConfig::safety_brake,
                            "replace an action under which a sampled behaviour collides within one period by DECELERATE "
                            "when that collides less (counted as safety_overrides)"));
@@ -143,6 +147,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   // Keep-speed charges a rollout that ends braking beside standing people that slow speed to the
   // goal, and the exact planner freezes there (docs/SENSITIVITY.md, cell leaf_resume).
   defaults.pomdp.leaf = DrivingPomdpParams::LeafValue::kResume;
+  // A step aside must change the observation for the tree to value coming closer to see who
+  // yields: cells of a pedestrian's radius rather than 1 m (docs/PLANNERS.md).
+  defaults.pomdp.observation_cell = 0.25;
   return core::FieldTable<PomdpConfig>(defaults, std::move(fields));
 }
 
