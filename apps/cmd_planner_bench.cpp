@@ -19,6 +19,7 @@ void add_planner_bench_commands(CLI::App& app) {
   b->add_option("--decisions", c->decisions, "Decisions per seed, from the start (default: all)");
   b->add_option("--repeats", c->repeats, "Feed each sequence this many times (default 1)");
   b->add_option("--param", c->params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
+  b->add_option("--set", c->set, "Scenario field FIELD=VALUE, as porca bench --set (e.g. crowd.model=social-force)");
   b->add_option("--recorded-with", c->driver, "The planner that drives the recorded trials (default const-speed)");
   b->callback([c, seeds] {
     bench::PlannerBenchConfig cfg = *c;

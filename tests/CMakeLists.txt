@@ -52,7 +52,7 @@ target_compile_options(viz_tests PRIVATE -Wno-restrict)
 gtest_discover_tests(viz_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(bench_tests bench/summary_test.cpp bench/regression_test.cpp bench/sweep_test.cpp bench/field_docs_test.cpp
-  bench/belief_eval_test.cpp)
+  bench/belief_eval_test.cpp bench/planner_bench_test.cpp)
 target_link_libraries(bench_tests PRIVATE porca_bench GTest::gtest_main porca_flags)
 # GCC 12's -Wrestrict false positive on inlined std::string appends (GCC bug 105329).
 target_compile_options(bench_tests PRIVATE -Wno-restrict)

@@ -10,6 +10,7 @@
 #include "planners/registry.h"
 #include "planners/trial_setup.h"
 #include "core/input_error.h"
+#include "sim/scenario_settings.h"
 #include "core/stats.h"
 #include "core/rng.h"
 #include "core/text_format.h"
@@ -114,7 +115,9 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   if (c.repeats < 1 || c.repeats > 1000) {
     throw InputError("--repeats " + std::to_string(c.repeats) + ": expected an integer in [1, 1000]");
   }
-  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario));
+  std::vector<sim::ScenarioSetting> settings;
+  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
+  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario), settings);
   const sim::Scenario& scenario = *compiled;
   planners::PlannerParams params;
   for (const auto& item : c.params) params.add(item);
@@ -156,6 +159,8 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   out["recorded_with"] = c.driver;
   out["seeds"] = c.seeds;
   out["params"] = params.values();
+  out["set"] = c.set;
+  out["crowd_model"] = scenario.crowd.model;
   out["decisions"] = ms.size();
   out["ms"] = {{"median", median}, {"p95", core::nearest_rank(ms, 0.95)}, {"p99", core::nearest_rank(ms, 0.99)},
                {"max", core::nearest_rank(ms, 1.0)}, {"mean", ms.empty() ? 0.0 : sum / static_cast<double>(ms.size())}};

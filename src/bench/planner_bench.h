@@ -21,12 +21,13 @@ struct PlannerBenchConfig {
   std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};  ///< Trial seeds, each recorded once.
   long long decisions = 0;                             ///< Per seed, 0 = every one recorded.
   std::vector<std::string> params;                     ///< PLANNER.NAME=VALUE.
+  std::vector<std::string> set;                        ///< Scenario fields FIELD=VALUE, as `porca bench --set`.
   int repeats = 1;  ///< Each sequence is fed this many times (fresh planners); all are timed.
   /// The planner that drives the recorded trials (its own parameters from `params`).
   std::string driver = planners::kRecordingPlanner;
 };
 
-/// {"scenario", "planner", "seeds", "decisions", "ms": {median, p95, p99, max, mean},
+/// {"scenario", "planner", "seeds", "params", "set", "crowd_model" (after the settings), "decisions", "ms": {median, p95, p99, max, mean},
 ///  "trials_per_decision", "reference_ms", "ratio_to_reference", "machine"}.
 nlohmann::json bench_planner(const PlannerBenchConfig& config);
 
