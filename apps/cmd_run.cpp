@@ -46,9 +46,7 @@ planners::PlannerParams collect_params(const std::vector<std::string>& items) {
 }
 
 void run_one(const RunOptions& o) {
-  std::vector<sim::ScenarioSetting> settings;
-  for (const auto& item : o.set) settings.push_back(sim::parse_setting(item, "--set"));
-  const auto scenario = sim::load_scenario(sim::resolve_scenario_path(o.scenario), settings);
+  const auto scenario = sim::load_scenario(sim::resolve_scenario_path(o.scenario), sim::parse_settings(o.set, "--set"));
   auto params = collect_params(o.params);
   for (const auto& [key, value] : params.values()) {
     if (key.substr(0, key.find('.')) != o.planner) {

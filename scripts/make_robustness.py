@@ -13,7 +13,7 @@ rate of trials with a contact with another recorded vehicle.
 
 With NOTES and DOC: DOC is NOTES with the line "<!-- tables -->" replaced by the tables and the
 claim checks made from OUT's rows (docs/ROBUSTNESS.md from scripts/robustness_notes.md)."""
-import csv, json, math, os, sys
+import csv, functools, json, math, os, sys
 
 Z = 1.959963984540054
 
@@ -241,8 +241,14 @@ def claims(rows):
 
 def arrivals(row, planner):
     """{(scenario, trial): travel time} of `planner`'s arrivals in the run behind `row`."""
+    return run_arrivals(row["run"], planner)
+
+
+@functools.lru_cache(maxsize=None)
+def run_arrivals(run, planner):
+    """A run's trials file is read once per planner, whatever the cells that pair with it."""
     out = {}
-    with open(os.path.join(row["run"], "trials.jsonl")) as f:
+    with open(os.path.join(run, "trials.jsonl")) as f:
         for line in f:
             t = json.loads(line)
             if t["planner"] == planner and t["reached_goal"]:

@@ -97,12 +97,7 @@ class Observer final : public sim::Planner {
     planners::BeliefParams p;
     p.sigma = c.sigma;
     p.sigma_floor = adaptive_sigma_floor(c);
-    const planners::BehaviourPriors prior;
-    std::vector<planners::Behaviour> behaviours;
-    for (std::size_t b = 0; b < behaviour_set.models.size(); ++b) {
-      behaviours.push_back({behaviour_set.models[b].get(), behaviour_set.priors[b]});
-    }
-    behaviour_belief_.emplace(s, std::move(behaviours), p);
+    behaviour_belief_.emplace(s, planners::belief_behaviours(behaviour_set.models, behaviour_set.priors), p);
     out_.intentions.resize(beliefs_.size() * horizons_.size());
     out_.behaviours.resize(horizons_.size());
     for (auto& h : out_.behaviours) h.classified.assign(behaviour_set.names.size(), 0);
@@ -264,9 +259,8 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   if (c.threads < 0 || c.threads > 1024) {
     throw InputError("--threads " + std::to_string(c.threads) + ": expected an integer in [0, 1024]");
   }
-  std::vector<sim::ScenarioSetting> settings;
-  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
-  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario), settings);
+  const sim::ScenarioPtr compiled =
+      sim::load_scenario(sim::resolve_scenario_path(c.scenario), sim::parse_settings(c.set, "--set"));
   const sim::Scenario& scenario = *compiled;
   const auto model = sim::make_model(c.model, scenario.crowd.params, "--model");
   // The adaptive planner's behaviours at its default priors (those with a prior of 0 left out).

@@ -88,8 +88,7 @@ BenchPlan::BenchPlan(const BenchConfig& c) : trials_(c.trials), seed_(c.seed) {
     }
   }
   if (files_.empty()) throw InputError("--scenarios: no scenario given");
-  std::vector<sim::ScenarioSetting> settings;
-  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
+  const std::vector<sim::ScenarioSetting> settings = sim::parse_settings(c.set, "--set");
   std::set<std::string> names;
   for (const auto& f : files_) {
     scenarios_.push_back(sim::load_scenario(f, settings));

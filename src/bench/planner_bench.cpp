@@ -115,9 +115,8 @@ nlohmann::json bench_planner(const PlannerBenchConfig& c) {
   if (c.repeats < 1 || c.repeats > 1000) {
     throw InputError("--repeats " + std::to_string(c.repeats) + ": expected an integer in [1, 1000]");
   }
-  std::vector<sim::ScenarioSetting> settings;
-  for (const auto& item : c.set) settings.push_back(sim::parse_setting(item, "--set"));
-  const sim::ScenarioPtr compiled = sim::load_scenario(sim::resolve_scenario_path(c.scenario), settings);
+  const sim::ScenarioPtr compiled =
+      sim::load_scenario(sim::resolve_scenario_path(c.scenario), sim::parse_settings(c.set, "--set"));
   const sim::Scenario& scenario = *compiled;
   planners::PlannerParams params;
   for (const auto& item : c.params) params.add(item);

@@ -134,9 +134,7 @@ nlohmann::json run_sweep(const SweepConfig& c) {
   // Validate every combination (scenario fields, planner parameters) before the first trial.
   const std::string file = sim::resolve_scenario_path(c.scenario);
   for (const auto& combo : combos) {
-    std::vector<sim::ScenarioSetting> settings;
-    for (const auto& item : combo.set) settings.push_back(sim::parse_setting(item, "--set"));
-    const sim::ScenarioPtr s = sim::load_scenario(file, settings);
+    const sim::ScenarioPtr s = sim::load_scenario(file, sim::parse_settings(combo.set, "--set"));
     planners::PlannerParams params;
     for (const auto& item : combo.params) params.add(item);
     planners::validate_params(params);

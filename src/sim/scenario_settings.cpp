@@ -31,6 +31,13 @@ ScenarioSetting parse_setting(const std::string& item, const std::string& flag) 
   return s;
 }
 
+std::vector<ScenarioSetting> parse_settings(const std::vector<std::string>& items, const std::string& flag) {
+  std::vector<ScenarioSetting> settings;
+  settings.reserve(items.size());
+  for (const auto& item : items) settings.push_back(parse_setting(item, flag));
+  return settings;
+}
+
 std::vector<std::string> split_values(const std::string& list) {
   std::vector<std::string> out;
   std::string cur;

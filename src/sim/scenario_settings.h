@@ -22,6 +22,8 @@ struct ScenarioSetting {
 
 /// Parses FIELD=VALUE; throws InputError naming `flag` for a malformed item.
 ScenarioSetting parse_setting(const std::string& item, const std::string& flag);
+/// parse_setting() of each item, in order.
+std::vector<ScenarioSetting> parse_settings(const std::vector<std::string>& items, const std::string& flag);
 
 /// Splits a list of values at top-level commas (commas inside [...], {...} or "..." stay).
 std::vector<std::string> split_values(const std::string& list);

@@ -18,6 +18,13 @@ const std::vector<std::string>& behaviour_names() {
   return names;
 }
 
+std::vector<Behaviour> belief_behaviours(const std::vector<std::unique_ptr<models::MotionModel>>& models,
+                                         const std::vector<double>& priors) {
+  std::vector<Behaviour> b;
+  for (std::size_t i = 0; i < models.size(); ++i) b.push_back({models[i].get(), priors.at(i)});
+  return b;
+}
+
 BehaviourSet make_behaviours(const BehaviourPriors& p, const sim::Scenario& sc) {
   const auto model = [&sc](const char* name) {
     return sim::make_model(name, sc.crowd.params, sc.file, "/crowd/params");

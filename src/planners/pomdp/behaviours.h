@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "models/motion_model.h"
+#include "planners/pomdp/belief.h"
 #include "sim/scenario.h"
 
 namespace porca::planners {
@@ -53,5 +54,9 @@ BehaviourSet make_behaviours(const BehaviourPriors& priors, const sim::Scenario&
 
 /// Every behaviour's name, in the fixed order.
 const std::vector<std::string>& behaviour_names();
+
+/// The belief's view of behaviours (models[i] with priors[i]; the models must outlive it).
+std::vector<Behaviour> belief_behaviours(const std::vector<std::unique_ptr<models::MotionModel>>& models,
+                                         const std::vector<double>& priors);
 
 }  // namespace porca::planners

@@ -17,8 +17,8 @@
 // Pedestrians seen for the first time start uniform; those unseen for `forget_after` are dropped.
 //
 // With several behaviours (the adaptive POMDP), the belief is over pairs (behaviour, intention):
-// each behaviour predicts with its own model (a null one: Pref-Vel, the oblivious walker), the
-// same Gaussian weighs every pair, and a new pedestrian starts from the behaviours' prior times a
+// each behaviour predicts with its own model (a null one: Pref-Vel, the oblivious walker), a
+// Gaussian weighs every pair, and a new pedestrian starts from the behaviours' prior times a
 // uniform intention; the uniform mix spreads the intentions within each behaviour, and a smaller
 // one (behaviour_mix) pulls the behaviours back toward their prior.
 // distribution() is then the intention's marginal, behaviours() the other. There the spread

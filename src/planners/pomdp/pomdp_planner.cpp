@@ -222,12 +222,6 @@ std::vector<std::unique_ptr<models::MotionModel>> one(std::unique_ptr<models::Mo
   v.push_back(std::move(model));
   return v;
 }
-std::vector<Behaviour> behaviours_of(const std::vector<std::unique_ptr<models::MotionModel>>& models,
-                                     const std::vector<double>& priors) {
-  std::vector<Behaviour> b;
-  for (std::size_t i = 0; i < models.size(); ++i) b.push_back({models[i].get(), priors.at(i)});
-  return b;
-}
 /// The statistic of the mean belief in a behaviour (a literal, as PlannerStat needs).
 const char* behaviour_stat(const models::MotionModel* m) {
   if (m == nullptr) return "p_oblivious";
@@ -249,7 +243,7 @@ PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief,
                            bool safety_brake)
     : name_(std::move(name)), scenario_(scenario), models_(std::move(models)),
-      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, behaviours_of(models_, priors), belief),
+      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, belief_behaviours(models_, priors), belief),
       safety_brake_(safety_brake) {
   for (const auto& m : models_) behaviours_.push_back(m.get());
 }
