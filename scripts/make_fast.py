@@ -75,6 +75,17 @@ def comparison(exact, fast):
     return "\n".join(text), verdicts
 
 
+def matched_speeds(exact, fast):
+    """Const-Speed's speed in Table II is POMDP-PORCA's mean speed over its arrivals: its row is
+    reported unchanged (docs/PROTOCOL_FAST.md section 2), and the speed it would be matched to here."""
+    def speed(trials, sc):
+        xs = [t["mean_speed"] for k, t in trials.items() if k[0] == sc and t["reached_goal"]]
+        return sum(xs) / len(xs) if xs else None
+    cells = ", ".join(f"{sc} {f(speed(exact, sc), 3)} -> {f(speed(fast, sc), 3)}" for sc in SCEN)
+    return ("Const-Speed's Table II rows are kept: it drives at POMDP-PORCA's mean speed over arrivals, "
+            f"which the fast configuration moves as follows (m/s, exact -> fast): {cells}.")
+
+
 def decision_rounds():
     """Rule 3: per configuration, the rounds' medians and p99s, and their medians."""
     if not os.path.exists(DECISIONS):
@@ -123,7 +134,7 @@ def main():
         exact = by_key([t for t in lines(T2) if t["planner"] == PLANNER])
         fast = by_key(lines(FAST))
         table, verdicts = comparison(exact, fast)
-        text += ["## Table II's POMDP-PORCA rows, exact and fast", "", table, "",
+        text += ["## Table II's POMDP-PORCA rows, exact and fast", "", table, "", matched_speeds(exact, fast), "",
                  "## Rule 1: Table II preserved", "", "| scenario | rule | verdict |", "|---|---|---|"]
         text += [f"| {sc} | {what} | {verdict(ok)} |" for sc, what, ok in verdicts]
         kept = all(ok for _, _, ok in verdicts if ok is not None)
@@ -133,11 +144,13 @@ def main():
         all_rows = rows(by_key(lines(T2)))
         merged = dict(all_rows)
         merged.update(rows(fast))
-        same = True
+        changed = []
         for (claim, a), (_, b) in zip(claims(all_rows), claims(merged)):
-            same &= a == b
+            if a != b:
+                changed.append(f"{claim}: {verdict(a).strip('*')} -> {verdict(b).strip('*')}")
             text.append(f"| {claim} | {verdict(a)} | {verdict(b)} |")
-        text += ["", f"The verdicts are unchanged: **{'yes' if same else 'no'}**.", ""]
+        text += ["", f"The verdicts are unchanged: **{'no' if changed else 'yes'}**"
+                 + (f" ({'; '.join(changed)})." if changed else "."), ""]
     decisions, ok = decision_section()
     text += ["## Rule 3: decision time", "",
              "`scripts/fast_decisions.sh`: `porca planner-bench --scenario plaza_150 --planner pomdp-porca --seeds 1-3",

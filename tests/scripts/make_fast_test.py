@@ -10,7 +10,8 @@ SCENARIOS = ["stationary_crowd", "oncoming_crowd", "plaza_150"]
 
 def trial(scenario, planner, k, reached, collided, travel, moves=10):
     return {"scenario": scenario, "planner": planner, "trial": k, "reached_goal": reached, "collided": collided,
-            "travel_time_s": travel, "accelerations": moves, "decelerations": moves}
+            "travel_time_s": travel, "accelerations": moves, "decelerations": moves,
+            "mean_speed": 10.0 / travel}
 
 
 def write_run(d, trials, status="complete"):
@@ -56,6 +57,7 @@ def main():
         assert "Table II preserved: **yes**" in page, page
         assert "A tenth of the paper's budget (median <= 33 ms, p99 <= 100 ms): **yes**" in page, page
         assert rule_line(page, "stationary_crowd", "success difference").endswith("| holds |")
+        assert "The verdicts are unchanged: **no** (POMDP-PORCA: zero collisions: holds -> no)." in page, page
         # Each rule fails once: 3 fewer arrivals, two collisions, 6 % slower; decisions 34 ms.
         fast = []
         for sc in SCENARIOS:
@@ -70,6 +72,11 @@ def main():
         assert rule_line(page, "oncoming_crowd", "collision-rate difference").endswith("| **no** |")
         assert rule_line(page, "plaza_150", "travel-time difference").endswith("| **no** |")
         assert rule_line(page, "plaza_150", "success difference").endswith("| holds |")
+        assert "The verdicts are unchanged: **no** (POMDP-PORCA: zero collisions: holds -> no)." in page, page
+        # The exact planner's own trials: nothing changes.
+        page = judge(tmp, "same", [trial(sc, "pomdp-porca", k, True, False, 40.0) for sc in SCENARIOS for k in range(100)],
+                     [("fast", 30, 90)])
+        assert "Table II preserved: **yes**" in page and "The verdicts are unchanged: **yes**." in page, page
         # A run that has not finished is judged on nothing.
         d = os.path.join(tmp, "partial")
         write_run(d, fast[:10], status="running")
