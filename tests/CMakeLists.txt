@@ -108,6 +108,11 @@ add_test(NAME Results.TheHeadlineTableIsWhatTheCodeDoes
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_headline.py $<TARGET_FILE:porca>
                  ${PROJECT_SOURCE_DIR}/results/table2 --source ${PROJECT_SOURCE_DIR})
 set_tests_properties(Results.TheHeadlineTableIsWhatTheCodeDoes PROPERTIES TIMEOUT 600)
+# The same for the fast configuration's run (docs/PROTOCOL_FAST.md, docs/FAST.md).
+add_test(NAME Results.TheFastConfigurationIsWhatTheCodeDoes
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_headline.py $<TARGET_FILE:porca>
+                 ${PROJECT_SOURCE_DIR}/results/fast/rollout_1m --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(Results.TheFastConfigurationIsWhatTheCodeDoes PROPERTIES TIMEOUT 300)
 
 # A contributor's proof (CONTRIBUTING.md): a toy planner, a toy crowd model and a toy metric, each
 # one file entered in one list (tests/extensions/list.cpp), linked into the CLI of the test build
