@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -39,7 +40,13 @@ const char* likelihood_name(planners::Likelihood l) {
 struct Samples {
   std::vector<double> p_true;
   long long top1 = 0;
+  long long walking = 0;           ///< Counted people moving faster than kWalking,
+  long long walking_stopping = 0;  ///< and of those, the ones the belief gives P(stop) > 0.5.
 };
+
+/// m/s: a person observed faster than this is walking, whatever their intention: a belief that
+/// they mean to stop mistakes them (the adaptive planner's model likelihood did, docs/PLANNERS.md).
+constexpr double kWalking = 0.5;
 
 /// m: a person who came this close to the vehicle's centre has met it.
 constexpr double kMetVehicle = 3.0;
@@ -76,6 +83,7 @@ struct PersonRecord {
 
 struct TrialSamples {
   std::vector<Samples> intentions;            ///< [likelihood][horizon].
+  std::vector<Samples> adaptive_intentions;   ///< [horizon]: the adaptive belief's intention marginal.
   std::vector<BehaviourSamples> behaviours;   ///< [horizon].
   std::map<int, PersonRecord> people;
 };
@@ -100,6 +108,7 @@ class Observer final : public sim::Planner {
     behaviour_belief_.emplace(s, planners::belief_behaviours(behaviour_set.models, behaviour_set.priors), p);
     out_.intentions.resize(beliefs_.size() * horizons_.size());
     out_.behaviours.resize(horizons_.size());
+    out_.adaptive_intentions.resize(horizons_.size());
     for (auto& h : out_.behaviours) h.classified.assign(behaviour_set.names.size(), 0);
   }
   std::string_view name() const override { return "belief-observer"; }
@@ -122,6 +131,7 @@ class Observer final : public sim::Planner {
       if (std::fabs(obs.time - horizons_[h]) > 1e-6) continue;
       for (std::size_t b = 0; b < beliefs_.size(); ++b) score(beliefs_[b], obs, out_.intentions[b * horizons_.size() + h]);
       score_behaviours(obs, out_.behaviours[h]);
+      score(*behaviour_belief_, obs, out_.adaptive_intentions[h]);
     }
     return drive_.decide(obs, rng);
   }
@@ -165,6 +175,10 @@ class Observer final : public sim::Planner {
       const auto truth = static_cast<std::size_t>(now->second);
       out.p_true.push_back(p[truth]);
       if (std::max_element(p.begin(), p.end()) - p.begin() == static_cast<long>(truth)) ++out.top1;
+      if (obs.pedestrians[i].velocity.norm() > kWalking) {
+        ++out.walking;
+        out.walking_stopping += p[static_cast<std::size_t>(stop_)] > 0.5;
+      }
     }
   }
 
@@ -187,6 +201,22 @@ nlohmann::json rate_json(long long k, long long n) {
 nlohmann::json mean_json(const std::vector<double>& xs) {
   const core::MeanInterval m = core::mean_interval(xs);
   return {{"value", m.n ? nlohmann::json(m.mean) : nlohmann::json(nullptr)}, {"ci95", m.ci95}, {"n", m.n}};
+}
+
+/// One horizon's intention scores, pooled over trials in trial order (the same at any thread count).
+nlohmann::json intention_json(double t, const std::vector<TrialSamples>& trials,
+                              const std::function<const Samples&(const TrialSamples&)>& pick) {
+  Samples all;
+  for (const auto& trial : trials) {
+    const Samples& s = pick(trial);
+    all.p_true.insert(all.p_true.end(), s.p_true.begin(), s.p_true.end());
+    all.top1 += s.top1;
+    all.walking += s.walking;
+    all.walking_stopping += s.walking_stopping;
+  }
+  const auto n = static_cast<long long>(all.p_true.size());
+  return {{"t", t}, {"p_true", mean_json(all.p_true)}, {"top1", rate_json(all.top1, n)},
+          {"walking_believed_stopping", rate_json(all.walking_stopping, all.walking)}};
 }
 
 /// How many of the people with a known behaviour (those meeting `filter`) reached P > 0.9 on it,
@@ -232,6 +262,12 @@ nlohmann::json behaviours_json(const sim::Scenario& scenario, const planners::Be
     nlohmann::json classified;
     for (std::size_t b = 0; b < names.size(); ++b) classified[names[b]] = rate_json(all.classified[b], all.people);
     out["horizons"].push_back({{"t", horizons[h]}, {"p_true", mean_json(all.p_true)}, {"classified", classified}});
+  }
+  out["intentions"] = nlohmann::json::array();
+  for (std::size_t h = 0; h < horizons.size(); ++h) {
+    out["intentions"].push_back(intention_json(horizons[h], trials, [h](const TrialSamples& t) -> const Samples& {
+      return t.adaptive_intentions[h];
+    }));
   }
   out["reach_p90"] = {{"everyone", reach_json(trials, false)}, {"met_vehicle", reach_json(trials, true)},
                       {"met_within_m", kMetVehicle}};
@@ -293,20 +329,9 @@ nlohmann::json evaluate_belief(const BeliefEvalConfig& c) {
   for (std::size_t b = 0; b < std::size(kLikelihoods); ++b) {
     nlohmann::json row = {{"likelihood", likelihood_name(kLikelihoods[b])}, {"horizons", nlohmann::json::array()}};
     for (std::size_t h = 0; h < nh; ++h) {
-      Samples all;
-      for (const auto& trial : per_trial) {  // trial order: the same at any thread count
-        const Samples& s = trial.intentions[b * nh + h];
-        all.p_true.insert(all.p_true.end(), s.p_true.begin(), s.p_true.end());
-        all.top1 += s.top1;
-      }
-      const core::MeanInterval m = core::mean_interval(all.p_true);
-      const auto n = static_cast<long long>(all.p_true.size());
-      const auto w = core::wilson_interval(all.top1, n);
-      row["horizons"].push_back(
-          {{"t", c.horizons[h]},
-           {"p_true", {{"value", n ? nlohmann::json(m.mean) : nlohmann::json(nullptr)}, {"ci95", m.ci95}, {"n", n}}},
-           {"top1", {{"value", n ? nlohmann::json(static_cast<double>(all.top1) / static_cast<double>(n)) : nlohmann::json(nullptr)},
-                     {"ci95", w}, {"count", all.top1}, {"of", n}}}});
+      row["horizons"].push_back(intention_json(c.horizons[h], per_trial, [b, h, nh](const TrialSamples& t) -> const Samples& {
+        return t.intentions[b * nh + h];
+      }));
     }
     out["likelihoods"].push_back(row);
   }

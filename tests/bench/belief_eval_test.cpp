@@ -63,5 +63,28 @@ TEST(BeliefEval, TheAdaptiveBeliefsSpreadFloorIsThePlannersUnlessGiven) {
   EXPECT_DOUBLE_EQ(bench::evaluate_belief(c).at("sigma_floor").get<double>(), 1.0);
 }
 
+TEST(BeliefEval, TheAdaptiveBeliefsIntentionsAreScoredLikeTheOthers) {
+  // Every belief, the adaptive one's intention marginal included, is scored on the same people:
+  // p_true, top1 and the share of walkers it takes for people about to stop.
+  const auto r = bench::evaluate_belief(belief_run("porca"));
+  const auto& adaptive = r.at("behaviours").at("intentions");
+  ASSERT_EQ(adaptive.size(), 2u);
+  for (std::size_t h = 0; h < adaptive.size(); ++h) {
+    for (const auto& row : r.at("likelihoods")) {
+      // The same people counted (those whose goal did not change), walking or not.
+      EXPECT_EQ(row.at("horizons")[h].at("p_true").at("n"), adaptive[h].at("p_true").at("n"));
+      EXPECT_EQ(row.at("horizons")[h].at("walking_believed_stopping").at("of"),
+                adaptive[h].at("walking_believed_stopping").at("of"));
+    }
+    EXPECT_GT(adaptive[h].at("walking_believed_stopping").at("of").get<long long>(), 0);
+  }
+  // Under Pref-Vel's likelihood "stop" predicts standing still: no walker looks like it.
+  const auto& pref_vel = r.at("likelihoods")[0];
+  ASSERT_EQ(pref_vel.at("likelihood"), "pref-vel");
+  for (const auto& h : pref_vel.at("horizons")) {
+    EXPECT_EQ(h.at("walking_believed_stopping").at("count"), 0) << h.dump();
+  }
+}
+
 }  // namespace
 }  // namespace porca::testing
