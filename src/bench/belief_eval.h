@@ -21,7 +21,7 @@ struct BeliefEvalConfig {
   std::vector<double> horizons = {1, 2, 4};  ///< s since the trial's start, each > 0.
   std::string model = "porca";               ///< The planner's motion model (for "model").
   double sigma = 0.5;                        ///< m/s: the likelihood's spread.
-  /// (0, 1]: the adaptive belief's spread floor for slow predictions (BeliefParams::sigma_floor);
+  /// (0, 1]: the adaptive belief's spread floor for slow motion (BeliefParams::sigma_floor);
   /// the intention beliefs keep one spread, as their planners do. Default: pomdp-adaptive's.
   std::optional<double> sigma_floor;
   int threads = 0;                           ///< 0: every core.

@@ -77,6 +77,9 @@ TEST(BeliefEval, TheAdaptiveBeliefsIntentionsAreScoredLikeTheOthers) {
                 adaptive[h].at("walking_believed_stopping").at("of"));
     }
     EXPECT_GT(adaptive[h].at("walking_believed_stopping").at("of").get<long long>(), 0);
+    // Walkers are walkers to the adaptive belief too. With a spread keyed to each prediction's
+    // speed it took 14-28 % of them for people about to stop (docs/PLANNERS.md).
+    EXPECT_LT(adaptive[h].at("walking_believed_stopping").at("value").get<double>(), 0.05) << adaptive[h].dump();
   }
   // Under Pref-Vel's likelihood "stop" predicts standing still: no walker looks like it.
   const auto& pref_vel = r.at("likelihoods")[0];

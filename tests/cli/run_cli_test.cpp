@@ -222,7 +222,7 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   ASSERT_EQ(run_porca(base + "--planner pomdp-adaptive --param pomdp-adaptive.prior_social_force=0 "
                              "--param pomdp-adaptive.prior_oblivious=0 --param pomdp-adaptive.prior_vehicle_blind=0 "
                              "--param pomdp-adaptive.safety_brake=false --trace " + dir.file("a.json")).status, 0);
-  // The adaptive planner's own defaults (the belief's spread shrinks for slow predictions, the
+  // The adaptive planner's own defaults (the belief's spread shrinks for slow motion, the
   // leaf resumes full speed, observation cells of 0.25 m): POMDP-PORCA's here too.
   ASSERT_EQ(run_porca(base + "--planner pomdp-porca --param pomdp-porca.belief_likelihood=model "
                              "--param pomdp-porca.belief_sigma_floor=0.2 --param pomdp-porca.leaf_value=resume "

@@ -126,9 +126,9 @@ std::vector<sim::Observation> step_aside_observations(const models::MotionModel&
   return out;
 }
 
-TEST(BehaviourBelief, ASlowStepAsideTellsAYieldingPersonWhenTheSpreadShrinksForSlowPredictions) {
+TEST(BehaviourBelief, ASlowStepAsideTellsAYieldingPersonWhenTheSpreadShrinksForSlowMotion) {
   // Against a spread fit for walkers (0.5 m/s), stepping aside at a fraction of walking speed is
-  // hardly evidence; with the spread scaled by the predicted speed (floor 0.2, pomdp-adaptive's)
+  // hardly evidence; with the spread scaled by the observed speed (floor 0.2, pomdp-adaptive's)
   // it is: the person who yields is told from the one who stands whatever comes.
   const Crossing c;
   const auto porca = sim::make_model("porca", c.scenario.crowd.params);

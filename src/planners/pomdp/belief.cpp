@@ -124,10 +124,11 @@ sim::Vec2 IntentionBelief::expected_velocity(std::size_t b, std::size_t g, int p
 double IntentionBelief::likelihood(const sim::Vec2& observed, const sim::Vec2& expected) const {
   const double d2 = (observed - expected).squaredNorm();
   if (params_.sigma_floor >= 1.0) return std::exp(-d2 / (2.0 * params_.sigma * params_.sigma));
-  // A spread that differs between hypotheses needs the 2-D normal's own 1 / sigma^2.
-  const double scale = std::clamp(expected.norm() / params_.pref_speed, params_.sigma_floor, 1.0);
+  // The spread follows the observed speed, the same for every hypothesis: a slow step aside is
+  // measured finely against all of them, and no hypothesis gains by predicting slowly.
+  const double scale = std::clamp(observed.norm() / params_.pref_speed, params_.sigma_floor, 1.0);
   const double sigma = params_.sigma * scale;
-  return std::exp(-d2 / (2.0 * sigma * sigma)) / (scale * scale);
+  return std::exp(-d2 / (2.0 * sigma * sigma));
 }
 
 void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int previous_index) {

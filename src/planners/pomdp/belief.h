@@ -22,7 +22,7 @@
 // uniform intention; the uniform mix spreads the intentions within each behaviour, and a smaller
 // one (behaviour_mix) pulls the behaviours back toward their prior.
 // distribution() is then the intention's marginal, behaviours() the other. There the spread
-// shrinks for slow predictions (sigma_floor): what tells a person who yields from one who does not
+// shrinks for slow observed motion (sigma_floor): what tells a person who yields from one who does not
 // is a step aside at a tenth of walking speed, which a spread fit for walkers would not notice.
 #pragma once
 
@@ -40,12 +40,14 @@ enum class Likelihood { kPrefVel, kModel };
 struct BeliefParams {
   double pref_speed = 1.2;     ///< m/s: the walking speed an intention predicts (the paper's).
   double sigma = 0.5;          ///< m/s, > 0: spread of observed velocities around the prediction.
-  /// (0, 1]: the spread around a prediction of speed u is sigma x clamp(u / pref_speed, floor, 1),
-  /// the shape of the POMDP's own position noise (DrivingPomdpParams::pedestrian_noise, whose floor
-  /// is a fifth): a person predicted to stand is expected to stand still, one predicted to walk
-  /// may walk faster or slower. 1 (the intention planners'): the same sigma for every prediction.
-  /// Small: a person stepping aside at 0.1 m/s is strong evidence against standing; too small
-  /// and a model's small errors about slow people count as much as a wrong intention.
+  /// (0, 1]: for a person observed moving at speed u the spread is sigma x clamp(u / pref_speed,
+  /// floor, 1), the same around every hypothesis' prediction; the shape of the POMDP's own position
+  /// noise (DrivingPomdpParams::pedestrian_noise, whose floor is a fifth). Slow motion is measured
+  /// finely: a step aside at 0.1 m/s is strong evidence against standing. Keyed to the observation,
+  /// not to each prediction: keyed to the prediction, a hypothesis that predicted slowly (PORCA's
+  /// "stop" held up by the people around) gained a narrower spread and its 1/sigma^2 and took
+  /// walkers for people about to stop. 1 (the intention planners'): one spread. Too small: a
+  /// model's small errors about slow people count as much as a wrong intention.
   double sigma_floor = 1.0;
   double uniform_mix = 0.01;   ///< [0, 1): weight of the uniform term after each update.
   /// [0, 1): with several behaviours, the weight with which each update pulls the behaviour

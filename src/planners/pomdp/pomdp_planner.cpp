@@ -104,8 +104,8 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
       F::number("belief_sigma", "m/s", above(0.0, 10.0), [](auto& c) -> auto& { return c.belief.sigma; },
                 "spread of observed velocities around an intention's prediction"),
       F::number("belief_sigma_floor", "", above(0.0, 1.0), [](auto& c) -> auto& { return c.belief.sigma_floor; },
-                "the spread around a prediction of speed u is belief_sigma x clamp(u / 1.2 m/s, this, 1): below 1 a "
-                "person predicted to stand is expected to stand still (1: one spread for all)"),
+                "for a person observed moving at speed u the spread is belief_sigma x clamp(u / 1.2 m/s, this, 1), around "
+                "every prediction alike: below 1 slow motion (a step aside) is measured finely (1: one spread)"),
       F::choice("belief_likelihood", {"pref-vel", "model"},
                 [](const PomdpConfig& c) {
                   return std::string(c.belief.likelihood == Likelihood::kModel ? "model" : "pref-vel");
@@ -141,7 +141,7 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                            "replace an action under which a sampled behaviour collides within one period by DECELERATE "
                            "when that collides less (counted as safety_overrides)"));
   // Telling who yields from who does not rests on slow steps aside (docs/PLANNERS.md): the
-  // belief's spread shrinks for slow predictions as the POMDP's position noise does (to a fifth).
+  // belief's spread shrinks for slow motion as the POMDP's position noise does (to a fifth).
   PomdpConfig defaults = pomdp_defaults(default_model);
   defaults.belief.sigma_floor = 0.2;
   // Keep-speed charges a rollout that ends braking beside standing people that slow speed to the
