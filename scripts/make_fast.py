@@ -15,7 +15,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from make_robustness import mean_ci, median  # noqa: E402  (one copy of the interval formulas)
-from make_sensitivity import SCEN, by_key, claims, diff, f, lines, row_stats, verdict  # noqa: E402
+from make_sensitivity import SCEN, by_key, claims, diff, f, lines, rows_of as rows, verdict  # noqa: E402
 
 T2 = sys.argv[1] if len(sys.argv) > 1 else "results/table2"
 FAST = sys.argv[2] if len(sys.argv) > 2 else "results/fast/rollout_1m"
@@ -25,13 +25,6 @@ PLANNER = "pomdp-porca"
 # docs/PROTOCOL_FAST.md, section 4.
 MIN_SUCCESS_DIFF, MAX_COLLISION_DIFF, MAX_TRAVEL_RATIO = -0.02, 0.01, 0.05
 MAX_MEDIAN_MS, MAX_P99_MS = 33.0, 100.0
-
-
-def rows(trials):
-    out = {}
-    for (sc, p, _), t in trials.items():
-        out.setdefault((sc, p), []).append(t)
-    return {k: row_stats(v) for k, v in out.items()}
 
 
 def paired(exact, fast, sc):

@@ -45,7 +45,7 @@ struct Samples {
 };
 
 /// m/s: a person observed faster than this is walking, whatever their intention: a belief that
-/// they mean to stop mistakes them (the adaptive planner's model likelihood did, docs/PLANNERS.md).
+/// they mean to stop mistakes them (the adaptive belief did, docs/PLANNERS.md).
 constexpr double kWalking = 0.5;
 
 /// m: a person who came this close to the vehicle's centre has met it.

@@ -121,23 +121,25 @@ sim::Vec2 IntentionBelief::expected_velocity(std::size_t b, std::size_t g, int p
   return d > 1e-9 ? sim::Vec2(std::min(params_.pref_speed, d / dt) * to / d) : sim::Vec2::Zero();
 }
 
-double IntentionBelief::likelihood(const sim::Vec2& observed, const sim::Vec2& expected) const {
-  const double d2 = (observed - expected).squaredNorm();
-  if (params_.sigma_floor >= 1.0) return std::exp(-d2 / (2.0 * params_.sigma * params_.sigma));
+double IntentionBelief::spread(const sim::Vec2& observed) const {
+  if (params_.sigma_floor >= 1.0) return params_.sigma;
   // The spread follows the observed speed, the same for every hypothesis: a slow step aside is
   // measured finely against all of them, and no hypothesis gains by predicting slowly.
-  const double scale = std::clamp(observed.norm() / params_.pref_speed, params_.sigma_floor, 1.0);
-  const double sigma = params_.sigma * scale;
-  return std::exp(-d2 / (2.0 * sigma * sigma));
+  return params_.sigma * std::clamp(observed.norm() / params_.pref_speed, params_.sigma_floor, 1.0);
+}
+
+double IntentionBelief::likelihood(const sim::Vec2& observed, const sim::Vec2& expected, double sigma) {
+  return std::exp(-(observed - expected).squaredNorm() / (2.0 * sigma * sigma));
 }
 
 void IntentionBelief::multiply(Track& t, const sim::Vec2& v, double dt, int previous_index) {
   const std::size_t k = static_cast<std::size_t>(intentions());
   const std::size_t m = t.p.size();
+  const double sigma = spread(v);
   double total = 0.0;
   for (std::size_t h = 0; h < m; ++h) {
     const sim::Vec2 expected = expected_velocity(h / k, h % k, previous_index, t.position, dt);
-    t.p[h] *= likelihood(v, expected);
+    t.p[h] *= likelihood(v, expected, sigma);
     total += t.p[h];
   }
   // The mix keeps every hypothesis alive: toward uniform intentions, and, with several behaviours,

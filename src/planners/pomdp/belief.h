@@ -101,8 +101,10 @@ class IntentionBelief {
   /// Per pedestrian of the previous observation, behaviour and intention: the velocity the
   /// behaviour's model predicts (model_velocity_[(behaviour * intentions + intention) * n + index]).
   void predict_with_model(double dt);
+  /// m/s: the spread around every prediction for this observed velocity (see sigma_floor).
+  double spread(const sim::Vec2& observed) const;
   /// The Gaussian weight of an observed velocity under a prediction (up to a common factor).
-  double likelihood(const sim::Vec2& observed, const sim::Vec2& expected) const;
+  static double likelihood(const sim::Vec2& observed, const sim::Vec2& expected, double sigma);
   void multiply(Track& t, const sim::Vec2& observed_velocity, double dt, int previous_index);
 
   /// The prediction of intention `g` under behaviour `b` for a pedestrian (its index in the
