@@ -10,18 +10,25 @@
 # longer local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+phase() { echo "test.sh: $1 done at ${SECONDS} s"; }
 scripts/install-deps.sh
 
 cmake --preset release -DPORCA_BUILD_TESTS=ON
 cmake --build --preset release
+phase "release build"
 ctest --preset release
+phase "release tests"
 scripts/perf_check.sh
+phase "speed check"
 
 cmake --preset asan -DPORCA_BUILD_TESTS=ON
 cmake --build --preset asan
+phase "sanitizer build"
 ctest --preset asan
+phase "sanitizer tests"
 
 scripts/regression.sh
+phase "regression check"
 
 scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-20}"
 echo "test.sh: done in ${SECONDS} s"
