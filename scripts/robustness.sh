@@ -23,16 +23,20 @@ tag=${ROBUSTNESS_TAG:-}
 # a 1/9 s world (three physics steps per planner period), so that its stiffer forces are not an
 # artefact of the 1/3 s step. ROBUSTNESS_CLIPS_ONLY=1 skips this part.
 if [ -z "${ROBUSTNESS_CLIPS_ONLY:-}" ]; then
-  for model in porca orca social-force; do
-    out=$runs/$tag$model
-    "$porca" bench --trials "$trials" --planners "$planners" --set crowd.model="$model" --out "$out" $(resume "$out")
-  done
-  if [ -z "$tag" ]; then  # the oracle is POMDP-PORCA's: once, with the paper's planners
+  # The oracle (POMDP-PORCA told the world's model) is POMDP-PORCA's: once, with the paper's
+  # planners, before the other worlds, since the adaptive planner's targets are measured against it.
+  out=$runs/${tag}porca
+  "$porca" bench --trials "$trials" --planners "$planners" --set crowd.model=porca --out "$out" $(resume "$out")
+  if [ -z "$tag" ]; then
     for model in orca social-force; do
       "$porca" bench --trials "$trials" --set crowd.model="$model" --planners pomdp-porca \
         --param pomdp-porca.motion_model="$model" --out "$runs/matched_$model" $(resume "$runs/matched_$model")
     done
   fi
+  for model in orca social-force; do
+    out=$runs/$tag$model
+    "$porca" bench --trials "$trials" --planners "$planners" --set crowd.model="$model" --out "$out" $(resume "$out")
+  done
   out=$runs/${tag}social-force_substeps3
   "$porca" bench --trials "$trials" --planners "$planners" --set crowd.model=social-force \
     --set simulation.substeps=3 --out "$out" $(resume "$out")
