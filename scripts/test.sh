@@ -4,10 +4,10 @@
 # the decision-speed check (scripts/perf_check.sh), the same tests under AddressSanitizer +
 # UndefinedBehaviorSanitizer, the benchmark regression check (scripts/regression.sh), then every
 # libFuzzer target for PORCA_FUZZ_SECONDS each (default 20) after replaying its regression cases
-# (scripts/fuzz.sh). This is what CI runs (.ci/run). The fuzzing runs whatever the machine's load
-# (it was skipped on a loaded machine before); on an idle 2-core machine the whole run takes about
-# 23 minutes with the exact planner's regression trials, inside CI's 25 (scripts/fuzz.sh all 60 is the
-# longer local run).
+# (scripts/fuzz.sh). This is what CI runs (.ci/run), inside its 25 minutes on 2 cores: each phase
+# prints when it ends, and the fuzzing, last, shares what is left before the 24-minute mark
+# (PORCA_FUZZ_DEADLINE, seconds since the epoch; a target with under 5 s left is skipped, saying
+# so), at most PORCA_FUZZ_SECONDS per target. scripts/fuzz.sh all 60 is the longer local run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phase() { echo "test.sh: $1 done at ${SECONDS} s"; }
@@ -30,5 +30,6 @@ phase "sanitizer tests"
 scripts/regression.sh
 phase "regression check"
 
-scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-20}"
+PORCA_FUZZ_DEADLINE=${PORCA_FUZZ_DEADLINE:-$(( $(date +%s) - SECONDS + 24 * 60 ))} \
+  scripts/fuzz.sh all "${PORCA_FUZZ_SECONDS:-20}"
 echo "test.sh: done in ${SECONDS} s"

@@ -3,6 +3,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 EXAMPLES = os.path.join(os.environ.get("PORCA_SOURCE_DIR", "."), "examples", "python")
 
 
@@ -12,6 +14,9 @@ def run(*args, cwd=None):
     return r.stdout
 
 
+@pytest.mark.skipif(os.environ.get("PORCA_SANITIZED") == "1",
+                    reason="its bench drives POMDP-PORCA's exact trials, 4-5 minutes under ASan; the bindings it "
+                           "uses are the ones test_python_planners runs under ASan (Release runs this)")
 def test_the_vo_speed_example_benchmarks_and_plots(tmp_path):
     out = tmp_path / "vo"
     text = run(os.path.join(EXAMPLES, "vo_speed.py"), "--trials", "1", "--processes", "2", "--out", str(out))
