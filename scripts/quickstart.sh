@@ -2,7 +2,7 @@
 # Installs what is missing, builds the Release binary and runs the main job: the Table II
 # benchmark, at 10 trials per scenario and planner (a few minutes on 2 cores), into runs/quick.
 #   scripts/quickstart.sh            # 3 scenarios x 5 planners x 10 trials
-#   scripts/quickstart.sh --full     # the paper's run: 300 trials each (25-30 minutes on 2 cores)
+#   scripts/quickstart.sh --full     # the paper's run: 300 trials each (about an hour on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
