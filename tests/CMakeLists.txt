@@ -34,7 +34,8 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_
 
 add_executable(planners_tests planners/hybrid_astar_test.cpp planners/baselines_test.cpp
   planners/driving_pomdp_test.cpp
-  planners/despot_test.cpp planners/planner_fields_test.cpp planners/adaptive_test.cpp)
+  planners/despot_test.cpp planners/planner_fields_test.cpp planners/adaptive_test.cpp
+  planners/keep_clear_test.cpp)
 target_link_libraries(planners_tests PRIVATE porca_planners GTest::gtest_main porca_flags)
 target_include_directories(planners_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 gtest_discover_tests(planners_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -140,6 +140,16 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   fields.push_back(F::flag("safety_brake", &PomdpConfig::safety_brake,
                            "replace an action under which a sampled behaviour collides within one period by DECELERATE "
                            "when that collides less (counted as safety_overrides)"));
+  fields.push_back(F::flag("keep_clear", [](auto& c) -> auto& { return c.keep_clear.on; },
+                           "do not enter a narrow stretch of the path (footprint closer than keep_clear_gap to a "
+                           "wall) while anyone is within keep_clear_margin of it: DECELERATE instead (counted as "
+                           "keep_clear_holds)"));
+  fields.push_back(F::number("keep_clear_gap", "m", in(0.0, 5.0), [](auto& c) -> auto& { return c.keep_clear.gap; },
+                             "a stretch is narrow where the footprint passes a wall closer than this (a walker's width "
+                             "and a little)"));
+  fields.push_back(F::number("keep_clear_margin", "m", in(0.0, 10.0),
+                             [](auto& c) -> auto& { return c.keep_clear.margin; },
+                             "a narrow stretch is clear when nobody is closer than this to the footprint along it"));
   // Telling who yields from who does not rests on slow steps aside (docs/PLANNERS.md): the
   // belief's spread shrinks for slow motion as the POMDP's position noise does (to a fifth).
   PomdpConfig defaults = pomdp_defaults(default_model);
@@ -191,7 +201,8 @@ const PlannerSpec& pomdp_adaptive_spec() {
       [](const PomdpConfig& c, const ScenarioContext& context) {
         BehaviourSet set = make_behaviours(c.behaviours, context.scenario());
         return std::make_unique<PomdpPlanner>("pomdp-adaptive", context.shared_scenario(), std::move(set.models),
-                                              set.priors, c.despot, c.pomdp, c.belief, c.safety_brake);
+                                              set.priors, c.despot, c.pomdp, c.belief, c.safety_brake,
+                                              c.keep_clear);
       },
       [](const PomdpConfig& c, const std::string& planner) {
         check_budget(c, planner);
@@ -236,15 +247,16 @@ PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            std::unique_ptr<models::MotionModel> model, const DespotParams& despot,
                            const DrivingPomdpParams& pomdp, const BeliefParams& belief)
     : name_(std::move(name)), scenario_(scenario), models_(one(std::move(model))),
-      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, *models_[0], belief) {}
+      despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, *models_[0], belief),
+      keep_clear_(*scenario, {}) {}
 
 PomdpPlanner::PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                            std::vector<std::unique_ptr<models::MotionModel>> models, const std::vector<double>& priors,
                            const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief,
-                           bool safety_brake)
+                           bool safety_brake, const KeepClearParams& keep_clear)
     : name_(std::move(name)), scenario_(scenario), models_(std::move(models)),
       despot_params_(despot), pomdp_params_(pomdp), belief_(*scenario, belief_behaviours(models_, priors), belief),
-      safety_brake_(safety_brake) {
+      safety_brake_(safety_brake), keep_clear_(*scenario, keep_clear) {
   for (const auto& m : models_) behaviours_.push_back(m.get());
 }
 
@@ -312,6 +324,8 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
       safety_override_ = true;
     }
   }
+  keep_clear_hold_ = keep_clear_.holds(obs, a);
+  if (keep_clear_hold_) a = 2;
   root_actions_ = despot_->root_actions();
   stats_.values = {{"trials", static_cast<double>(ds.trials)},
                    {"nodes", static_cast<double>(ds.nodes)},
@@ -321,6 +335,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
                    {"lower", ds.lower},
                    {"upper", ds.upper}};
   if (safety_brake_) stats_.values.push_back({"safety_overrides", safety_override_ ? 1.0 : 0.0});
+  if (keep_clear_.on()) stats_.values.push_back({"keep_clear_holds", keep_clear_hold_ ? 1.0 : 0.0});
   if (!behaviours_.empty()) {
     // How much of the crowd near the vehicle the belief takes for each behaviour (mean marginal).
     std::vector<double> mean(behaviours_.size(), 0.0);
@@ -352,6 +367,7 @@ int PomdpPlanner::collisions_within_a_period(const DrivingPomdp& pomdp, int acti
 nlohmann::json PomdpPlanner::decision_info() const {
   nlohmann::json info;
   if (safety_override_) info["safety_override"] = true;
+  if (keep_clear_hold_) info["keep_clear_hold"] = true;
   info["bounds"] = nlohmann::json::array();
   for (const auto& b : root_actions_) info["bounds"].push_back({b.action, b.lower, b.upper});
   info["beliefs"] = nlohmann::json::array();

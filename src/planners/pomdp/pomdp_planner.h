@@ -12,6 +12,7 @@
 #include "planners/pomdp/belief.h"
 #include "planners/pomdp/despot.h"
 #include "planners/pomdp/driving_pomdp.h"
+#include "planners/pomdp/keep_clear.h"
 #include "planners/planner_spec.h"
 #include "sim/planner_interface.h"
 
@@ -34,6 +35,9 @@ struct PomdpConfig {
   /// behaviour) collides within the next period is replaced by DECELERATE when that collides in
   /// fewer particles. Counted (`safety_overrides`) and traced (`safety_override`).
   bool safety_brake = true;
+  /// pomdp-adaptive only: do not enter a narrow passage that is not clear (keep_clear.h);
+  /// counted (`keep_clear_holds`) and traced (`keep_clear_hold`).
+  KeepClearParams keep_clear;
 };
 
 /// `planner`: "pomdp-porca", "pomdp-pref-vel" (they differ in the default motion model) or
@@ -55,7 +59,7 @@ class PomdpPlanner final : public sim::Planner {
   PomdpPlanner(std::string name, sim::ScenarioPtr scenario,
                std::vector<std::unique_ptr<models::MotionModel>> models, const std::vector<double>& priors,
                const DespotParams& despot, const DrivingPomdpParams& pomdp, const BeliefParams& belief,
-               bool safety_brake = false);
+               bool safety_brake = false, const KeepClearParams& keep_clear = {});
   std::string_view name() const override { return name_; }
   sim::Command decide(const sim::Observation& obs, Rng& rng) override;
   const sim::DecisionStats& last_stats() const override { return stats_; }
@@ -81,6 +85,8 @@ class PomdpPlanner final : public sim::Planner {
   std::vector<int> nearest_ids_;  ///< The last decision's pedestrians, nearest first.
   bool safety_brake_ = false;
   bool safety_override_ = false;  ///< The last decision's action was the safety brake's.
+  KeepClear keep_clear_;
+  bool keep_clear_hold_ = false;  ///< The last decision's action was the keep-clear rule's.
   /// How many particles collide within one period under `action` (each particle's own stream
   /// derive_seed(stream, k), the same for every action).
   int collisions_within_a_period(const DrivingPomdp& pomdp, int action, std::uint64_t stream) const;
