@@ -1,4 +1,6 @@
 // The keep-clear rule (pomdp-adaptive): no entering a narrow passage that is not clear.
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include "planners/pomdp/keep_clear.h"
@@ -29,16 +31,18 @@ struct Scene {
     obs.path = &path;
     obs.speed = 1.0;
   }
-  void person_at(double x, double y) {
+  void person_at(double x, double y, double vx = 0.0, double vy = 0.0) {
     sim::ObservedPedestrian p;
     p.id = static_cast<int>(obs.pedestrians.size());
     p.position = sim::Vec2(x, y);
+    p.velocity = sim::Vec2(vx, vy);
     obs.pedestrians.push_back(p);
   }
-  bool holds(int action, double arc, planners::KeepClearParams params = on()) {
+  bool holds(int action, double arc, planners::KeepClearParams params = on(),
+             const std::function<bool(std::size_t)>& trusted = nullptr) {
     obs.path_arc = arc;
     obs.vehicle.position = path.point_at(arc);
-    return planners::KeepClear(scenario, params).holds(obs, action);
+    return planners::KeepClear(scenario, params).holds(obs, action, trusted);
   }
   static planners::KeepClearParams on() {
     planners::KeepClearParams p;
@@ -73,7 +77,7 @@ TEST(KeepClear, AClearPassageOrAnOpenMapHoldsNothing) {
   }
   {
     Scene s;
-    s.person_at(7.5, -2.5);  // 2.07 m from the footprint at x = 7.5: beyond the 1 m margin
+    s.person_at(7.5, -2.5);  // 1.77 m from the footprint at x = 7.5: beyond the 0.8 m margin
     EXPECT_FALSE(s.holds(0, 4.0));
     s.person_at(11.5, 0.0);  // 0.43 m past the stretch's last footprint (centre 10.42): near it
     EXPECT_TRUE(s.holds(0, 4.0));
@@ -88,6 +92,28 @@ TEST(KeepClear, AClearPassageOrAnOpenMapHoldsNothing) {
     s.person_at(7.5, 0.6);
     EXPECT_FALSE(s.holds(0, 4.0, {}));  // the rule off
   }
+}
+
+TEST(KeepClear, PeopleTrustedToMakeWayDoNotOccupyThePassage) {
+  Scene s;
+  s.person_at(7.5, 0.6);
+  s.person_at(8.5, -0.8);
+  const auto only = [](std::size_t k) { return [k](std::size_t i) { return i == k; }; };
+  EXPECT_TRUE(s.holds(0, 4.0, Scene::on(), only(0)));  // the other still occupies it
+  EXPECT_FALSE(s.holds(0, 4.0, Scene::on(), [](std::size_t) { return true; }));
+  EXPECT_TRUE(s.holds(0, 4.0, Scene::on(), [](std::size_t) { return false; }));
+}
+
+TEST(KeepClear, SomeoneWalkingIntoThePassageWhileTheVehiclePassesOccupiesIt) {
+  // From x = 4 at 1 m/s the rear leaves the stretch (centre 10.42) after about 7 s. A walker
+  // 3.1 m off the footprint's side heading for it at 1 m/s is within the margin after 2.5 s; one
+  // walking away never is.
+  Scene toward;
+  toward.person_at(7.5, -3.5, 0.0, 1.0);
+  EXPECT_TRUE(toward.holds(0, 4.0));
+  Scene away;
+  away.person_at(7.5, -3.5, 0.0, -1.0);
+  EXPECT_FALSE(away.holds(0, 4.0));
 }
 
 }  // namespace

@@ -45,14 +45,37 @@ double KeepClear::wall_gap(const sim::Path& path, double centre) const {
   return gap;
 }
 
-bool KeepClear::occupied(const sim::Observation& obs, double begin, double end) const {
+bool KeepClear::occupied(const sim::Observation& obs, double begin, double end, double seconds,
+                         const std::function<bool(std::size_t)>& trusted) const {
+  const double period = scenario_.simulation.planner_period;
+  const auto near = [&](const sim::ObservedPedestrian& p, const models::Footprint& f) {
+    // Where they are and where they would be at each decision while the vehicle passes.
+    for (double t = 0.0;; t = std::min(seconds, t + period)) {
+      if (f.distance(p.position + t * p.velocity) - p.radius < params_.margin) return true;
+      if (t >= seconds) return false;
+    }
+  };
   for (double c = begin;; c = std::min(end, c + kOccupiedStep)) {
     const models::Footprint f = footprint_at(*obs.path, c, scenario_.vehicle);
-    for (const auto& p : obs.pedestrians) {
-      if (f.distance(p.position) - p.radius < params_.margin) return true;
+    for (std::size_t i = 0; i < obs.pedestrians.size(); ++i) {
+      if (near(obs.pedestrians[i], f) && !(trusted && trusted(i))) return true;
     }
     if (c >= end) return false;
   }
+}
+
+double KeepClear::passing_time(double here, double speed, double exit) const {
+  const auto& v = scenario_.vehicle;
+  const double period = scenario_.simulation.planner_period;
+  const double distance = exit + 0.5 * v.length - here;
+  double covered = 0.0, seconds = 0.0;
+  // The POMDP's kinematics, accelerating every period; the top speed is > 0 (validated).
+  while (covered < distance) {
+    speed = std::min(v.max_speed, sim::commanded_speed(v, period, speed, sim::SpeedAction::kAccelerate));
+    covered += speed * period;
+    seconds += period;
+  }
+  return seconds;
 }
 
 double KeepClear::braking_distance(double speed) const {
@@ -67,7 +90,8 @@ double KeepClear::braking_distance(double speed) const {
   return distance;
 }
 
-bool KeepClear::holds(const sim::Observation& obs, int action) const {
+bool KeepClear::holds(const sim::Observation& obs, int action,
+                      const std::function<bool(std::size_t)>& trusted) const {
   if (!params_.on || action == 2 || scenario_.obstacles.empty() || obs.path == nullptr) return false;
   const sim::Path& path = *obs.path;
   const double here = obs.path_arc;
@@ -82,7 +106,7 @@ bool KeepClear::holds(const sim::Observation& obs, int action) const {
   if (entry > reach) return false;
   double exit = entry;
   while (exit + kScanStep <= path.length() && narrow(path, exit + kScanStep)) exit += kScanStep;
-  return occupied(obs, entry, exit);
+  return occupied(obs, entry, exit, passing_time(here, obs.speed, exit), trusted);
 }
 
 }  // namespace porca::planners

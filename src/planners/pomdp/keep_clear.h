@@ -9,6 +9,7 @@
 // the people seen now; the search still decides everything else, inside a passage included.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "sim/planner_interface.h"
@@ -24,11 +25,20 @@ struct KeepClearParams {
   /// vehicle before wider gaps (slower, in any crowd); smaller lets it stop where a person no
   /// longer fits past.
   double gap = 0.8;
-  /// m, [0, 10]: the passage is clear when nobody is closer than this to the footprint anywhere
-  /// along the narrow stretch. 1 m is about what a walker covers in the 1/3 s between two
-  /// decisions plus their own radius and the stretch's entry, so that someone about to step in
-  /// counts too. Larger waits for emptier passages.
-  double margin = 1.0;
+  /// m, [0, 10]: the passage is clear when nobody is, or walking on at their velocity will be
+  /// while the vehicle drives through it, closer than this to the footprint anywhere along the
+  /// narrow stretch. 0.8 m, the gap itself: whoever is nearer could be in the gap beside the
+  /// vehicle. Larger waits for emptier passages; smaller lets people in who then wedge there
+  /// (with a 1 m margin on present positions alone, a walker 1.5 m off walked in: development
+  /// trial 17, docs/PLANNERS.md).
+  double margin = 0.8;
+  /// [0, 1]: someone the belief takes for PORCA with more than this is trusted to make way and
+  /// does not occupy the passage. People who yield do not wedge themselves beside a standing
+  /// vehicle, and a 150-person plaza seldom has an empty passage: counting them made the
+  /// vehicle wait there even in a PORCA crowd (docs/PLANNERS.md). 0.9 is the confidence the
+  /// belief's own evaluation asks of a classification (`porca belief-eval`, reach_p90); 1 trusts
+  /// nobody.
+  double trust = 0.9;
 };
 
 class KeepClear {
@@ -39,15 +49,23 @@ class KeepClear {
   /// narrow stretch ahead that is not clear? Committed means that braking every period from the
   /// next one on would no longer stop the footprint short of the stretch (control noise aside).
   /// Never true for DECELERATE, on a map without walls, or once the footprint is in a stretch.
-  bool holds(const sim::Observation& obs, int action) const;
+  /// `trusted(i)`: is obs.pedestrians[i] trusted to make way (null: nobody is)?
+  bool holds(const sim::Observation& obs, int action,
+             const std::function<bool(std::size_t)>& trusted = nullptr) const;
   bool on() const { return params_.on; }
+  const KeepClearParams& params() const { return params_; }
 
  private:
   /// m: the gap between the footprint centred at arc `centre` of the path and the nearest wall.
   double wall_gap(const sim::Path& path, double centre) const;
   bool narrow(const sim::Path& path, double centre) const { return wall_gap(path, centre) < params_.gap; }
-  /// Is anyone within margin of the footprint at any centre arc in [begin, end]?
-  bool occupied(const sim::Observation& obs, double begin, double end) const;
+  /// Is anyone (not trusted) within margin of the footprint at any centre arc in [begin, end],
+  /// now or at their present velocity within `seconds`?
+  bool occupied(const sim::Observation& obs, double begin, double end, double seconds,
+                const std::function<bool(std::size_t)>& trusted) const;
+  /// s: how long the footprint takes from arc `here` at `speed`, at full acceleration up to the
+  /// top speed, until its rear has left arc `exit` (centre at exit + half the length).
+  double passing_time(double here, double speed, double exit) const;
   /// m: how far the footprint's centre travels while braking every period from `speed` to rest.
   double braking_distance(double speed) const;
 

@@ -149,7 +149,11 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                              "and a little)"));
   fields.push_back(F::number("keep_clear_margin", "m", in(0.0, 10.0),
                              [](auto& c) -> auto& { return c.keep_clear.margin; },
-                             "a narrow stretch is clear when nobody is closer than this to the footprint along it"));
+                             "a narrow stretch is clear when nobody is, or walking on at their velocity will be while the vehicle "
+                             "passes, closer than this to the footprint along it"));
+  fields.push_back(F::number("keep_clear_trust", "", in(0.0, 1.0), [](auto& c) -> auto& { return c.keep_clear.trust; },
+                             "people the belief takes for PORCA with more than this are trusted to make way and do "
+                             "not occupy a narrow stretch (1: nobody is)"));
   // Telling who yields from who does not rests on slow steps aside (docs/PLANNERS.md): the
   // belief's spread shrinks for slow motion as the POMDP's position noise does (to a fifth).
   PomdpConfig defaults = pomdp_defaults(default_model);
@@ -324,7 +328,7 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
       safety_override_ = true;
     }
   }
-  keep_clear_hold_ = keep_clear_.holds(obs, a);
+  keep_clear_hold_ = keep_clear_.holds(obs, a, [&](std::size_t i) { return trusted_to_make_way(obs.pedestrians[i].id); });
   if (keep_clear_hold_) a = 2;
   root_actions_ = despot_->root_actions();
   stats_.values = {{"trials", static_cast<double>(ds.trials)},
@@ -351,6 +355,15 @@ sim::Command PomdpPlanner::decide(const sim::Observation& obs, Rng& rng) {
   sim::Command c;
   c.action = speed_action(a);
   return c;
+}
+
+bool PomdpPlanner::trusted_to_make_way(int id) const {
+  for (std::size_t k = 0; k < behaviours_.size(); ++k) {
+    if (behaviours_[k] != nullptr && behaviours_[k]->name() == "porca") {
+      return belief_.behaviours(id)[k] > keep_clear_.params().trust;
+    }
+  }
+  return false;  // no yielding behaviour in the belief: nobody is trusted
 }
 
 int PomdpPlanner::collisions_within_a_period(const DrivingPomdp& pomdp, int action, std::uint64_t stream) const {

@@ -90,6 +90,8 @@ class PomdpPlanner final : public sim::Planner {
   /// How many particles collide within one period under `action` (each particle's own stream
   /// derive_seed(stream, k), the same for every action).
   int collisions_within_a_period(const DrivingPomdp& pomdp, int action, std::uint64_t stream) const;
+  /// Does the belief take pedestrian `id` for PORCA with more than keep_clear_trust?
+  bool trusted_to_make_way(int id) const;
   /// One search object for all decisions, so that its memory outlives each (it is pointed at
   /// each decision's DrivingPomdp; a search depends on nothing of the one before).
   std::optional<Despot<DrivingPomdp>> despot_;
