@@ -276,5 +276,40 @@ TEST(RunCli, TheAdaptivePomdpWithOneBehaviourIsPomdpPorcaWithTheModelLikelihood)
   EXPECT_NE(bad.err.find("at least one > 0"), std::string::npos) << bad.err;
 }
 
+TEST(RunCli, TheAdaptivePomdpKeepsClearOfANarrowPassageSomeoneStandsIn) {
+  // A wall beside the path leaves 0.47 m between the footprint and it (x 6-9), and a person stands
+  // 0.47 m off the footprint's other side there. The search alone would pass them; the rule holds
+  // the vehicle before the stretch (its centre short of x = 4.58) for as long as they stand, and
+  // every hold is a traced DECELERATE that the statistic counts. A small search: the rule does
+  // not depend on it.
+  auto scenario = nlohmann::json::parse(read_text(kScenarios + "oncoming_crowd.json"));
+  scenario["world"]["obstacles"] = nlohmann::json::parse("[[[6, 0.9], [9, 0.9], [9, 3], [6, 3]]]");
+  scenario["crowd"] = nlohmann::json::parse(R"({"model": "porca", "pedestrians": [{"position": [7.5, -1.2], "intention": "stop"}]})");
+  scenario["simulation"]["time_limit"] = 12;
+  TempDir dir;
+  const std::string file = dir.write("passage.json", scenario.dump());
+  const std::string base = "run --scenario " + file + " --seed 1 --planner pomdp-adaptive --param pomdp-adaptive.trials=10 "
+                           "--param pomdp-adaptive.scenarios=20 --force ";
+  const auto held = run_porca(base + "--trace " + dir.file("held.json"));
+  ASSERT_EQ(held.status, 0) << held.err;
+  const auto result = nlohmann::json::parse(held.out);
+  EXPECT_LT(result["distance_m"].get<double>(), 4.58);
+  int holds = 0;
+  const auto trace = nlohmann::json::parse(read_text(dir.file("held.json")));
+  for (const auto& step : trace["steps"]) {
+    if (step.contains("decision") && step["decision"].value("keep_clear_hold", false)) {
+      ++holds;
+      EXPECT_EQ(step["vehicle"]["action"], "DECELERATE");
+    }
+  }
+  EXPECT_GT(holds, 0);
+  EXPECT_NEAR(result["planner_stats"]["keep_clear_holds"].get<double>() * result["decisions"].get<double>(), holds, 1e-6);
+  const auto free = run_porca(base + "--param pomdp-adaptive.keep_clear=false");
+  ASSERT_EQ(free.status, 0) << free.err;
+  const auto passed = nlohmann::json::parse(free.out);
+  EXPECT_GT(passed["distance_m"].get<double>(), 10.4);
+  EXPECT_FALSE(passed["planner_stats"].contains("keep_clear_holds"));
+}
+
 }  // namespace
 }  // namespace porca::testing

@@ -44,11 +44,13 @@ struct Scene {
     obs.vehicle.position = path.point_at(arc);
     return planners::KeepClear(scenario, params).holds(obs, action, trusted);
   }
-  static planners::KeepClearParams on() {
+  static planners::KeepClearParams on(double horizon) {
     planners::KeepClearParams p;
     p.on = true;
+    p.horizon = horizon;
     return p;
   }
+  static planners::KeepClearParams on() { return on(0.0); }
 };
 
 TEST(KeepClear, HoldsTheVehicleOutOfAnOccupiedPassageOnlyOnceItWouldEnter) {
@@ -77,7 +79,7 @@ TEST(KeepClear, AClearPassageOrAnOpenMapHoldsNothing) {
   }
   {
     Scene s;
-    s.person_at(7.5, -2.5);  // 1.77 m from the footprint at x = 7.5: beyond the 0.8 m margin
+    s.person_at(7.5, -2.5);  // 1.77 m from the footprint at x = 7.5: beyond the 1 m margin
     EXPECT_FALSE(s.holds(0, 4.0));
     s.person_at(11.5, 0.0);  // 0.43 m past the stretch's last footprint (centre 10.42): near it
     EXPECT_TRUE(s.holds(0, 4.0));
@@ -104,16 +106,20 @@ TEST(KeepClear, PeopleTrustedToMakeWayDoNotOccupyThePassage) {
   EXPECT_TRUE(s.holds(0, 4.0, Scene::on(), [](std::size_t) { return false; }));
 }
 
-TEST(KeepClear, SomeoneWalkingIntoThePassageWhileTheVehiclePassesOccupiesIt) {
-  // From x = 4 at 1 m/s the rear leaves the stretch (centre 10.42) after about 7 s. A walker
-  // 3.1 m off the footprint's side heading for it at 1 m/s is within the margin after 2.5 s; one
-  // walking away never is.
+TEST(KeepClear, SomeoneAboutToWalkIntoThePassageOccupiesIt) {
+  // With a 1 s horizon: a walker 1.5 m off the footprint's side (1.2 m edge to edge) heading
+  // for it at 1 m/s is within the 1 m margin after 0.2 s; one walking away never is; one 2.5 m
+  // off gets there only after 1.2 s. Without a horizon (the default) only where they are counts.
   Scene toward;
-  toward.person_at(7.5, -3.5, 0.0, 1.0);
-  EXPECT_TRUE(toward.holds(0, 4.0));
+  toward.person_at(7.5, -1.935, 0.0, 1.0);
+  EXPECT_TRUE(toward.holds(0, 4.0, Scene::on(1.0)));
+  EXPECT_FALSE(toward.holds(0, 4.0));
   Scene away;
-  away.person_at(7.5, -3.5, 0.0, -1.0);
-  EXPECT_FALSE(away.holds(0, 4.0));
+  away.person_at(7.5, -1.935, 0.0, -1.0);
+  EXPECT_FALSE(away.holds(0, 4.0, Scene::on(1.0)));
+  Scene later;
+  later.person_at(7.5, -2.935, 0.0, 1.0);
+  EXPECT_FALSE(later.holds(0, 4.0, Scene::on(1.0)));
 }
 
 }  // namespace

@@ -64,20 +64,6 @@ bool KeepClear::occupied(const sim::Observation& obs, double begin, double end, 
   }
 }
 
-double KeepClear::passing_time(double here, double speed, double exit) const {
-  const auto& v = scenario_.vehicle;
-  const double period = scenario_.simulation.planner_period;
-  const double distance = exit + 0.5 * v.length - here;
-  double covered = 0.0, seconds = 0.0;
-  // The POMDP's kinematics, accelerating every period; the top speed is > 0 (validated).
-  while (covered < distance) {
-    speed = std::min(v.max_speed, sim::commanded_speed(v, period, speed, sim::SpeedAction::kAccelerate));
-    covered += speed * period;
-    seconds += period;
-  }
-  return seconds;
-}
-
 double KeepClear::braking_distance(double speed) const {
   const auto& v = scenario_.vehicle;
   const double period = scenario_.simulation.planner_period;
@@ -106,7 +92,7 @@ bool KeepClear::holds(const sim::Observation& obs, int action,
   if (entry > reach) return false;
   double exit = entry;
   while (exit + kScanStep <= path.length() && narrow(path, exit + kScanStep)) exit += kScanStep;
-  return occupied(obs, entry, exit, passing_time(here, obs.speed, exit), trusted);
+  return occupied(obs, entry, exit, params_.horizon, trusted);
 }
 
 }  // namespace porca::planners

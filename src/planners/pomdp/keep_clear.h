@@ -18,20 +18,27 @@
 namespace porca::planners {
 
 struct KeepClearParams {
-  /// Whether the rule acts at all (off: the search's action always stands).
+  /// Whether the rule acts at all (off: the search's action always stands; pomdp-adaptive's
+  /// default is on).
   bool on = false;
   /// m, [0, 5]: a stretch of the path is narrow where the footprint passes a wall closer than
   /// this. 0.8 is a walker's width (0.6 m) with a hand's breadth to spare. Larger holds the
   /// vehicle before wider gaps (slower, in any crowd); smaller lets it stop where a person no
   /// longer fits past.
   double gap = 0.8;
-  /// m, [0, 10]: the passage is clear when nobody is, or walking on at their velocity will be
-  /// while the vehicle drives through it, closer than this to the footprint anywhere along the
-  /// narrow stretch. 0.8 m, the gap itself: whoever is nearer could be in the gap beside the
-  /// vehicle. Larger waits for emptier passages; smaller lets people in who then wedge there
-  /// (with a 1 m margin on present positions alone, a walker 1.5 m off walked in: development
-  /// trial 17, docs/PLANNERS.md).
-  double margin = 0.8;
+  /// m, [0, 10]: the passage is clear when nobody is (or, with a `horizon`, walking on at their
+  /// velocity within it will be) closer than this to the footprint anywhere along the narrow
+  /// stretch. 1 m: a walker's stride and a half beyond the footprint, about what a walker covers
+  /// between two decisions and a bit. Larger waits for emptier passages; smaller lets in people
+  /// who then wedge beside the vehicle.
+  double margin = 1.0;
+  /// s, [0, 10]: how far ahead people are also walked on at their velocity. 0: where they are
+  /// now. Looking ahead would catch a walker about to step in (on present positions a walker
+  /// 1.5 m off, heading for the passage, wedged in front once the vehicle was in: development
+  /// trial 17, docs/PLANNERS.md), but in the social force plaza's streams the passages were then
+  /// never clear: at 1 s the vehicle waited before them for good in 3 of 3 development trials,
+  /// over the whole passage (about 7 s) in 5 of 5, where present positions arrived in 17 of 20.
+  double horizon = 0.0;
   /// [0, 1]: someone the belief takes for PORCA with more than this is trusted to make way and
   /// does not occupy the passage. People who yield do not wedge themselves beside a standing
   /// vehicle, and a 150-person plaza seldom has an empty passage: counting them made the
@@ -63,9 +70,6 @@ class KeepClear {
   /// now or at their present velocity within `seconds`?
   bool occupied(const sim::Observation& obs, double begin, double end, double seconds,
                 const std::function<bool(std::size_t)>& trusted) const;
-  /// s: how long the footprint takes from arc `here` at `speed`, at full acceleration up to the
-  /// top speed, until its rear has left arc `exit` (centre at exit + half the length).
-  double passing_time(double here, double speed, double exit) const;
   /// m: how far the footprint's centre travels while braking every period from `speed` to rest.
   double braking_distance(double speed) const;
 

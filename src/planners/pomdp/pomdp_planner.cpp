@@ -149,8 +149,11 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
                              "and a little)"));
   fields.push_back(F::number("keep_clear_margin", "m", in(0.0, 10.0),
                              [](auto& c) -> auto& { return c.keep_clear.margin; },
-                             "a narrow stretch is clear when nobody is, or walking on at their velocity will be while the vehicle "
-                             "passes, closer than this to the footprint along it"));
+                             "a narrow stretch is clear when nobody is, or walking on at their velocity within keep_clear_horizon "
+                             "will be, closer than this to the footprint along it"));
+  fields.push_back(F::number("keep_clear_horizon", "s", in(0.0, 10.0),
+                             [](auto& c) -> auto& { return c.keep_clear.horizon; },
+                             "how far ahead people are walked on at their velocity for keep_clear_margin"));
   fields.push_back(F::number("keep_clear_trust", "", in(0.0, 1.0), [](auto& c) -> auto& { return c.keep_clear.trust; },
                              "people the belief takes for PORCA with more than this are trusted to make way and do "
                              "not occupy a narrow stretch (1: nobody is)"));
@@ -164,6 +167,9 @@ core::FieldTable<PomdpConfig> make_pomdp_fields(const std::string& default_model
   // A step aside must change the observation for the tree to value coming closer to see who
   // yields: cells of a pedestrian's radius rather than 1 m (docs/PLANNERS.md).
   defaults.pomdp.observation_cell = 0.25;
+  // A vehicle that stops beside a wall with less than a walker's width to spare closes the
+  // passage, and people pushed by forces wedge into it for good (docs/PLANNERS.md, Keep clear).
+  defaults.keep_clear.on = true;
   return core::FieldTable<PomdpConfig>(defaults, std::move(fields));
 }
 
