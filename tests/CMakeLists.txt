@@ -77,6 +77,9 @@ add_test(NAME Layering.NoIncludeBackEdges
 # The robustness page's judge of the adaptive planner's targets, on made-up runs (Python, no deps).
 add_test(NAME Scripts.MakeRobustnessJudgesTheAdaptiveTargets
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_robustness_test.py)
+# The tools that read runs and traces (same_trials.py --shared, trace_timeline.py), on made-up ones.
+add_test(NAME Scripts.TraceToolsReadWhatTheyAreGiven
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/trace_tools_test.py)
 # The fast configuration's judge (docs/PROTOCOL_FAST.md), on made-up runs (Python, no deps).
 add_test(NAME Scripts.MakeFastJudgesTheFastConfiguration
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_fast_test.py)
