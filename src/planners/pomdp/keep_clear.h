@@ -5,8 +5,9 @@
 // (the social force crowd) then press into the gap beside it and stay there: every move would
 // touch someone, and the vehicle stands for good (the plaza's social force world, where the
 // oracle, POMDP-PORCA told the crowd's model, stands the same way). A driver's rule prevents it:
-// do not enter a narrow passage unless it is clear. The rule looks only at the static map and
-// the people seen now; the search still decides everything else, inside a passage included.
+// do not enter a narrow passage unless it is clear. The rule looks only at the static map, the
+// people seen now and whom the belief trusts to make way; the search still decides everything
+// else, inside a passage included.
 #pragma once
 
 #include <functional>
