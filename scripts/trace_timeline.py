@@ -14,17 +14,16 @@ someone touched the vehicle.
 import argparse
 import json
 import math
+import os
 import sys
 
-
-def footprint_frame(vehicle, x, y):
-    c, s = math.cos(vehicle["heading"]), math.sin(vehicle["heading"])
-    dx, dy = x - vehicle["x"], y - vehicle["y"]
-    return c * dx + s * dy, -s * dx + c * dy
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_trace_contacts import clearance  # noqa: E402  (footprint rectangle to disc, in its frame)
 
 
-def rectangle_distance(ahead, left, half_length, half_width):
-    return math.hypot(max(abs(ahead) - half_length, 0.0), max(abs(left) - half_width, 0.0))
+def clearance_to(vehicle, x, y, half_length, half_width, radius=0.0):
+    """(clearance, ahead, left) of a disc at (x, y) from the vehicle's footprint."""
+    return clearance(vehicle["x"], vehicle["y"], vehicle["heading"], half_length, half_width, x, y, radius)
 
 
 def polygon_distance(x, y, polygon):
@@ -45,7 +44,7 @@ def wall_gap(vehicle, walls, half_length, half_width):
     gap = min(polygon_distance(x, y, w) for x, y in corners for w in walls)
     for w in walls:  # the walls' vertices against the footprint
         for x, y in w:
-            gap = min(gap, rectangle_distance(*footprint_frame(vehicle, x, y), half_length, half_width))
+            gap = min(gap, clearance_to(vehicle, x, y, half_length, half_width)[0])
     return gap
 
 
@@ -76,9 +75,9 @@ def main():
         v = step["vehicle"]
         near = []
         for p in step["pedestrians"]:
-            ahead, left = footprint_frame(v, p[fields["x"]], p[fields["y"]])
-            clearance = rectangle_distance(ahead, left, half_length, half_width) - radii[p[fields["id"]]]
-            near.append((clearance, p[fields["id"]], ahead, left, math.hypot(p[fields["vx"]], p[fields["vy"]])))
+            gap, ahead, left = clearance_to(v, p[fields["x"]], p[fields["y"]], half_length, half_width,
+                                            radii[p[fields["id"]]])
+            near.append((gap, p[fields["id"]], ahead, left, math.hypot(p[fields["vx"]], p[fields["vy"]])))
         near.sort()
         if v["speed"] == 0.0:
             standing += 1

@@ -387,12 +387,7 @@ int DrivingPomdp::default_action(const State& s) const {
   }
   const double period = scenario_.simulation.planner_period;
   const double vmax = scenario_.vehicle.max_speed;
-  // Distance covered over the next period at u and then braking every period to a stop.
-  const auto reach = [&](double u) {
-    double d = 0.0;
-    for (double v = u; v > 1e-12; v -= dv_) d += v * period;
-    return d;
-  };
+  const auto reach = [&](double u) { return reach_to_stop(u, dv_, period); };
   const double room = gap - params_.stop_margin;
   const double faster = std::min(vmax, s.speed + dv_);
   if (s.speed < vmax - 1e-9 && reach(faster) <= room) return 0;  // accelerate

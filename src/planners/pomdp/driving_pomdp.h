@@ -36,6 +36,14 @@ namespace porca::planners {
 
 /// DESPOT's action indices in the paper's words: 0 ACCELERATE, 1 MAINTAIN, 2 DECELERATE.
 inline sim::SpeedAction speed_action(int action) { return static_cast<sim::SpeedAction>(1 - action); }
+/// m: the distance covered over the next period at `speed` (m/s) and then braking by `dv` (m/s)
+/// every period of `period` (s) to a stop: the POMDP's kinematics, each period at the speed its
+/// command reaches.
+inline double reach_to_stop(double speed, double dv, double period) {
+  double d = 0.0;
+  for (double v = speed; v > 1e-12; v -= dv) d += v * period;
+  return d;
+}
 
 struct DrivingPomdpParams {
   int max_pedestrians = 20;       ///< n, [0, 100]: the paper's bound.

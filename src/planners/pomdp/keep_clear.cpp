@@ -26,9 +26,7 @@ models::Footprint footprint_at(const sim::Path& path, double centre, const sim::
 }  // namespace
 
 KeepClear::KeepClear(const sim::Scenario& scenario, const KeepClearParams& params)
-    : scenario_(scenario), params_(params) {
-  for (const auto& polygon : scenario.obstacles) wall_vertices_.insert(wall_vertices_.end(), polygon.begin(), polygon.end());
-}
+    : scenario_(scenario), params_(params) {}
 
 double KeepClear::wall_gap(const sim::Path& path, double centre) const {
   // Between two shapes that do not overlap the least distance is from a vertex of one to the
@@ -41,7 +39,9 @@ double KeepClear::wall_gap(const sim::Path& path, double centre) const {
   for (const sim::Vec2& corner : corners) {
     gap = std::min(gap, sim::distance_to_obstacles(scenario_.obstacles, corner));
   }
-  for (const sim::Vec2& v : wall_vertices_) gap = std::min(gap, f.distance(v));
+  for (const auto& wall : scenario_.obstacles) {
+    for (const sim::Vec2& v : wall) gap = std::min(gap, f.distance(v));
+  }
   return gap;
 }
 
@@ -64,18 +64,6 @@ bool KeepClear::occupied(const sim::Observation& obs, double begin, double end, 
   }
 }
 
-double KeepClear::braking_distance(double speed) const {
-  const auto& v = scenario_.vehicle;
-  const double period = scenario_.simulation.planner_period;
-  double distance = 0.0;
-  // The POMDP's kinematics: each period at the speed its command reaches.
-  while (speed > 0.0) {
-    speed = std::max(0.0, sim::commanded_speed(v, period, speed, sim::SpeedAction::kDecelerate));
-    distance += speed * period;
-  }
-  return distance;
-}
-
 bool KeepClear::holds(const sim::Observation& obs, int action,
                       const std::function<bool(std::size_t)>& trusted) const {
   if (!params_.on || action == 2 || scenario_.obstacles.empty() || obs.path == nullptr) return false;
@@ -86,7 +74,7 @@ bool KeepClear::holds(const sim::Observation& obs, int action,
   const double period = scenario_.simulation.planner_period;
   const double speed =
       std::clamp(sim::commanded_speed(v, period, obs.speed, speed_action(action)), 0.0, v.max_speed);
-  const double reach = std::min(path.length(), here + speed * period + braking_distance(speed));
+  const double reach = std::min(path.length(), here + reach_to_stop(speed, v.acceleration * period, period));
   double entry = here + kScanStep;
   while (entry <= reach && !narrow(path, entry)) entry += kScanStep;
   if (entry > reach) return false;

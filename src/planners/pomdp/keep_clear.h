@@ -11,7 +11,6 @@
 #pragma once
 
 #include <functional>
-#include <vector>
 
 #include "sim/planner_interface.h"
 #include "sim/scenario.h"
@@ -71,12 +70,9 @@ class KeepClear {
   /// now or at their present velocity within `seconds`?
   bool occupied(const sim::Observation& obs, double begin, double end, double seconds,
                 const std::function<bool(std::size_t)>& trusted) const;
-  /// m: how far the footprint's centre travels while braking every period from `speed` to rest.
-  double braking_distance(double speed) const;
 
   const sim::Scenario& scenario_;
   KeepClearParams params_;
-  std::vector<sim::Vec2> wall_vertices_;
 };
 
 }  // namespace porca::planners
